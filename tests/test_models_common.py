@@ -38,7 +38,7 @@ def _mirrored(m):
     return dataclasses.replace(m, **flip)
 
 
-@pytest.mark.parametrize("name", list(models.MODELS))
+@pytest.mark.parametrize("name", models.fast_models())
 def test_mirror_invariance(name, case, polars):
     m = motion_for(case, "morphing")
     a, b = _simulate(name, case, m, polars), _simulate(name, case, _mirrored(m), polars)
@@ -60,7 +60,7 @@ def _metrics(name, case, polars, foil="symmetric"):
 STARTS_FROM_REST = {"panel"}
 
 
-@pytest.mark.parametrize("name", list(models.MODELS))
+@pytest.mark.parametrize("name", models.fast_models())
 def test_symmetric_foil_zero_mean_vertical_and_signs(name, case, polars):
     h, m = _metrics(name, case, polars)
     bound = 2e-2 if name in STARTS_FROM_REST else 1e-3

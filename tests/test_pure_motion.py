@@ -72,7 +72,7 @@ def _symmetric_metrics(name, data):
     return h, metrics.as_floats(metrics.cycle_metrics(h, case.flow.density, case.foil.chord, case.foil.span))
 
 
-@pytest.mark.parametrize("name", list(models.MODELS))
+@pytest.mark.parametrize("name", models.fast_models())
 def test_every_model_pure_pitch(name):
     """Symmetric foil pitching 5 deg about c/3 at k = 3: zero mean vertical force (the panel
     model starts from rest: 2 % of the peak), no energy extracted (mean power >= round-off;
@@ -88,7 +88,7 @@ def test_every_model_pure_pitch(name):
     assert np.all(np.isfinite(h.thrust)) and np.all(np.isfinite(h.vertical))
 
 
-@pytest.mark.parametrize("name", list(models.MODELS))
+@pytest.mark.parametrize("name", models.fast_models())
 def test_every_model_pure_heave(name):
     """Symmetric foil heaving at the paper's amplitude and St without pitch: a propulsor
     (Knoller-Betz: thrust and input power positive), zero mean vertical force."""

@@ -6,6 +6,7 @@ these modules must not import flapfoil.case at their top.)"""
 
 from __future__ import annotations
 
+from .cfd.table import CfdTable
 from .design.tables import Mechanism, Servos
 from .models.dynamic_stall import DynamicStallTable
 from .models.panel import PanelTable
@@ -19,6 +20,7 @@ TABLES: dict = {
     "theodorsen": TheodorsenTable,
     "dynamic_stall": DynamicStallTable,
     "panel": PanelTable,
+    "cfd": CfdTable,
     "mechanism": Mechanism,
     "servos": Servos,
     "flipper": Flipper,

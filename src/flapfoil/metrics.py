@@ -18,7 +18,8 @@ KEYS = ("mean_thrust_n", "mean_vertical_n", "peak_vertical_n", "thrust_coefficie
 UNITS = {"mean_thrust_n": "N", "mean_vertical_n": "N", "peak_vertical_n": "N",
          "thrust_coefficient": "1", "mean_power_w": "W", "mean_power_heave_w": "W",
          "mean_power_pitch_w": "W", "mean_power_camber_w": "W", "efficiency": "1",
-         "peak_thrust_n": "N", "outside_confident_fraction": "1"}
+         "peak_thrust_n": "N", "outside_confident_fraction": "1",
+         "extraction_efficiency": "1", "swept_height_m": "m"}
 
 
 def cycle_metrics(history: History, density, chord, span) -> dict[str, np.ndarray]:
@@ -65,3 +66,17 @@ def from_means(means: dict[str, np.ndarray], speed, density, chord, span) -> dic
 
 def as_floats(metrics: dict[str, np.ndarray]) -> dict[str, float]:
     return {k: float(np.asarray(v).squeeze()) for k, v in metrics.items()}
+
+
+def extraction(history: History, motion, density, chord, span, pivot) -> dict[str, np.ndarray]:
+    """Energy extraction (mean power < 0, the water drives the foil):
+        eta_x = -P_bar / (1/2 rho U^3 d s),
+    d the overall vertical extent swept by the leading and trailing edges over the measured
+    cycles, y_LE = h + x_p c sin(theta), y_TE = h - (1 - x_p) c sin(theta)."""
+    w = history.measured
+    h, theta = np.asarray(motion.h)[..., w], np.asarray(motion.theta)[..., w]
+    edges = np.stack([h + pivot * chord * np.sin(theta), h - (1 - pivot) * chord * np.sin(theta)])
+    swept = np.max(edges, axis=(0, -1)) - np.min(edges, axis=(0, -1))
+    U = np.asarray(history.speed)[..., 0] if np.ndim(history.speed) else history.speed
+    power = np.mean(history.power[..., w], axis=-1)
+    return {"extraction_efficiency": -power / (0.5 * density * U**3 * swept * span), "swept_height_m": swept}

@@ -26,6 +26,29 @@ def reynolds_grid(case: Case, derived: Derived) -> np.ndarray:
     return np.geomspace(re, re * v_max / case.flow.speed * 1.0001, 4)
 
 
+def case_for_model(case: Case, model: str | None = None) -> Case:
+    """The case as `model` (default: the case's) runs it: `simulation.model` set, and for a model
+    that cannot follow an instantaneous camber switch (FINITE_CAMBER_RATE) the sign-pitch
+    schedule replaced by `finite-rate`: the same switches, centred on theta = 0, ramped over
+    `motion.camber_transition_time`."""
+    model = model or case.simulation.model
+    if model not in models.MODELS:
+        raise InputError(f"simulation.model: unknown model {model!r}; allowed: {', '.join(models.MODELS)}")
+    schedule = case.motion.camber_schedule
+    finite = models.trait(model, "FINITE_CAMBER_RATE", False) and schedule != "finite-rate"
+    if model == case.simulation.model and not finite:
+        return case
+    out = case.model_copy(deep=True)
+    out.simulation.model = model
+    if finite:
+        if schedule != "sign-pitch":
+            raise InputError(f"motion.camber_schedule: {schedule!r} switches camber instantly, which model "
+                             f"{model!r} cannot follow; use 'finite-rate' (with motion.camber_transition_time)")
+        out.motion.camber_schedule = "finite-rate"
+        out.motion.camber_switch_phase_deg = None
+    return out
+
+
 def polars_for(case: Case, derived: Derived | None = None) -> Polars:
     """The polar of the case's section family from the case's polar source; a Re outside
     the source's range is an InputError saying what to use instead."""
@@ -110,12 +133,20 @@ def simulate_foil(case: Case, foil: str, polars: Polars | None, model: str, deri
 
 def run_case(case: Case, model: str | None = None) -> RunResult:
     """Both foils of the case through one model; metrics per foil."""
-    model = model or case.simulation.model
-    if model not in models.MODELS:
-        raise InputError(f"simulation.model: unknown model {model!r}; allowed: {', '.join(models.MODELS)}")
+    case = case_for_model(case, model)
+    model = case.simulation.model
     d = derive(case)
     polars = model_polars(case, model, d)
     histories = {foil: simulate_foil(case, foil, polars, model, d) for foil in FOILS}
-    out = {foil: metrics.as_floats(metrics.cycle_metrics(h, case.flow.density, case.foil.chord, case.foil.span))
-           for foil, h in histories.items()}
-    return RunResult(case, d, model, histories, out)
+    return RunResult(case, d, model, histories, {foil: foil_metrics(case, foil, h, d) for foil, h in histories.items()})
+
+
+def foil_metrics(case: Case, foil: str, history: History, derived: Derived) -> dict[str, float]:
+    """Cycle metrics of one foil; an energy-extracting foil (mean power < 0) adds
+    `extraction_efficiency` and `swept_height_m` (metrics.extraction)."""
+    out = metrics.as_floats(metrics.cycle_metrics(history, case.flow.density, case.foil.chord, case.foil.span))
+    if out["mean_power_w"] < 0:
+        motion = motion_for(case, foil, derived)
+        out.update(metrics.as_floats(metrics.extraction(history, motion, case.flow.density, case.foil.chord,
+                                                        case.foil.span, case.foil.pivot)))
+    return out

@@ -3,7 +3,7 @@
 
 Runs the NACA 0012 (symmetric foil) of Anderson et al. (1998) / Read et al. (2003) kinematics:
 h0/c = 0.75, Psi = 90 deg, pivot at 1/3 chord, Re = 40 000, C_T and efficiency over St for
-several alpha_max, through every model in `models.MODELS`; adds Garrick's inviscid closed
+several alpha_max, through every fast model (`models.fast_models`); adds Garrick's inviscid closed
 form and the experimental points of data/experiments.csv (each with its source). A model that
 fails is reported with its error, never skipped.
 """
@@ -200,4 +200,4 @@ def report(results: dict, garrick_sweep: Sweep, experiments: list[dict], gains: 
 
 
 def model_names() -> list[str]:
-    return list(models.MODELS)
+    return models.fast_models()

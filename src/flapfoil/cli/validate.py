@@ -14,7 +14,9 @@ from .output import out_dir, write_atomic
 
 
 @app.command()
-def validate(out: Path = typer.Option(..., "--out", help="folder for report.md and the figures"),
+def validate(out: Optional[Path] = typer.Option(None, "--out", help="folder for report.md and the figures"),
+             against: Optional[str] = typer.Option(None, "--against", help="cfd: the fast models against the "
+                                                   "stored OpenFOAM reference set (docs/cfd.md)"),
              models: Optional[str] = typer.Option(None, "--models", help="comma-separated models (default: all registered)"),
              steps: int = typer.Option(64, "--steps", help="time steps per cycle of the sweeps (8..4096)"),
              polars: str = typer.Option("neuralfoil", "--polars", help="neuralfoil, xfoil or a CSV polar file")):
@@ -29,6 +31,12 @@ def validate(out: Path = typer.Option(..., "--out", help="folder for report.md a
                          f"allowed: {', '.join(v.model_names())}")
     if not 8 <= steps <= 4096:
         raise InputError(f"--steps: {steps} out of range; allowed 8..4096")
+    if against is not None:
+        if against != "cfd":
+            raise InputError(f"--against: {against!r} unknown; allowed: cfd")
+        return against_cfd(names, out)
+    if out is None:
+        raise InputError("--out: a folder for the report is needed (or give --against cfd)")
     folder = out_dir(out)
     experiments = v.load_experiments()
     results, gains = {}, {}
@@ -57,3 +65,31 @@ def validate(out: Path = typer.Option(..., "--out", help="folder for report.md a
         text += u2diif.report_section("u2diif.png")
     write_atomic(folder / "report.md", text)
     typer.echo(str(folder / "report.md"))
+
+
+def against_cfd(names: list[str], out: Path | None):
+    """Every fast model on the CFD reference set: per-point values and rms errors (table, report)."""
+    from rich.console import Console
+    from rich.table import Table
+
+    from ..cfd import reference
+
+    rows = reference.load()
+    with Progress(transient=True) as bar:
+        task = bar.add_task("fast models vs cfd", total=len(rows) * len(names))
+        entries = reference.compare(rows, names, progress=lambda: bar.advance(task))
+    errors = reference.errors(entries)
+    table = Table(title=f"fast models against the CFD reference set ({len(rows)} points, both foils)")
+    for column in ("model", "C_T rms error", "efficiency rms error", "thrust gain rms error"):
+        table.add_column(column, justify="left" if column == "model" else "right")
+    first = next(iter(errors.values()))
+    table.add_row("(CFD rms value)", f"{first['thrust_coefficient_cfd_rms']:.3f}",
+                  f"{first['efficiency_cfd_rms']:.3f}", f"{first['thrust_gain_cfd_rms']:.3f}")
+    for name, e in errors.items():
+        table.add_row(name, f"{e['thrust_coefficient_rms_error']:.3f}", f"{e['efficiency_rms_error']:.3f}",
+                      f"{e['thrust_gain_rms_error']:.3f}")
+    Console().print(table)
+    if out is not None:
+        folder = out_dir(out)
+        write_atomic(folder / "report_cfd.md", reference.report(rows, entries, errors))
+        typer.echo(str(folder / "report_cfd.md"))

@@ -17,6 +17,7 @@ MODELS: dict[str, tuple[str, str | None]] = {
     "dynamic-stall": ("flapfoil.models.dynamic_stall", "dynamic_stall"),
     "panel": ("flapfoil.models.panel", "panel"),
     "uvlm": ("flapfoil.models.uvlm", "uvlm"),
+    "cfd": ("flapfoil.models.cfd", "cfd"),
 }
 
 
@@ -47,6 +48,19 @@ def get_cycle_metrics(name: str):
 def module_of(name: str):
     """The module of a registered model (imported on first use)."""
     return import_module(MODELS[name][0])
+
+
+def trait(name: str, attribute: str, default):
+    """A model module's declared trait: FINITE_CAMBER_RATE (default False: it can follow an
+    instantaneous camber switch), REFERENCE (default False: a slow reference solver, minutes
+    per run)."""
+    return getattr(module_of(name), attribute, default)
+
+
+def fast_models() -> list[str]:
+    """The registered models cheap enough for validation grids and the shared model tests
+    (all but the REFERENCE solvers, which are checked against them instead)."""
+    return [name for name in MODELS if not trait(name, "REFERENCE", False)]
 
 
 def options_table(name: str) -> str | None:

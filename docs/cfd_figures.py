@@ -1,0 +1,159 @@
+"""Figures of docs/cfd.md from the finished runs of docs/cfd_runs.py (cached: instant).
+
+    python docs/cfd_figures.py
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from cfd_runs import DATA, FIGURES, LEVELS, finished, kinsey_dumas_case, paper  # noqa: E402
+
+from flapfoil.cfd import reference  # noqa: E402
+from flapfoil.runner import run_case  # noqa: E402
+
+FAST = ("quasi-steady", "theodorsen", "dynamic-stall", "panel")
+
+
+def _cycle(h):
+    """Phase (t/T) and the measured samples of a History."""
+    w = h.measured
+    t = h.t[w]
+    period = h.steps_per_cycle * (t[1] - t[0])
+    return (t - t[0]) / period, w
+
+
+def verdict_histories():
+    """Thrust and vertical force over the measured cycles: CFD (medium) against the fast models,
+    both foils, the same finite-rate camber schedule."""
+    case = paper("medium")
+    if not finished(case):
+        return
+    cfd = run_case(case)
+    fast = {name: run_case(case, name) for name in FAST}
+    fig, axes = plt.subplots(2, 2, figsize=(11, 6.5), sharex=True)
+    for j, foil in enumerate(("symmetric", "morphing")):
+        for i, (attr, label) in enumerate((("thrust", "thrust [mN]"), ("vertical", "vertical force [mN]"))):
+            ax = axes[i, j]
+            h = cfd.histories[foil]
+            phase, w = _cycle(h)
+            ax.plot(phase, 1e3 * getattr(h, attr)[w], "k-", lw=2, label="cfd (OpenFOAM, medium)")
+            for name, r in fast.items():
+                hf = r.histories[foil]
+                p, wf = _cycle(hf)
+                ax.plot(p, 1e3 * getattr(hf, attr)[wf], lw=1, label=name)
+            ax.set_ylabel(label)
+            ax.grid(alpha=0.3)
+            if i == 0:
+                ax.set_title(f"{foil} foil: gain cfd {cfd.thrust_gain:.2f}" if foil == "morphing" else f"{foil} foil")
+            else:
+                ax.set_xlabel("t / T (measured cycles)")
+    axes[0, 0].legend(fontsize=7)
+    fig.suptitle("Paper's case, camber ramped over 0.5 s (T/10), Re = 1e4", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(FIGURES / "cfd_paper_histories.png", dpi=110)
+    plt.close(fig)
+
+
+def mesh_convergence():
+    data = json.loads((DATA / "cfd_verdict.json").read_text())
+    levels = [k for k in LEVELS if k in data["levels"]]
+    if len(levels) < 2:
+        return
+    h = np.array([data["levels"][k]["cells"] ** -0.5 for k in levels])
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
+    for foil, style in (("symmetric", "o-"), ("morphing", "s-")):
+        axes[0].plot(h, [1e3 * data["levels"][k][foil]["mean_thrust_n"] for k in levels], style, label=foil)
+        rich = data.get(f"richardson_{foil}_thrust", {})
+        if rich.get("monotonic"):
+            axes[0].plot([0], [1e3 * rich["extrapolated"]], "k*", ms=10)
+    axes[0].set_xlabel("N_cells^-1/2")
+    axes[0].set_ylabel("mean thrust [mN]")
+    axes[0].legend()
+    axes[1].plot(h, [data["levels"][k]["thrust_gain"] for k in levels], "o-")
+    rich = data.get("richardson_thrust_gain", {})
+    if rich.get("monotonic"):
+        axes[1].plot([0], [rich["extrapolated"]], "k*", ms=10, label="Richardson")
+        axes[1].legend()
+    axes[1].set_xlabel("N_cells^-1/2")
+    axes[1].set_ylabel("thrust gain")
+    for ax in axes:
+        ax.set_xlim(left=0)
+        ax.grid(alpha=0.3)
+    fig.suptitle("Mesh convergence, paper's case (coarse, medium, fine)", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(FIGURES / "cfd_mesh_convergence.png", dpi=110)
+    plt.close(fig)
+
+
+def reference_scatter():
+    path = DATA / "cfd_reference.csv"
+    if not path.exists():
+        return
+    rows = reference.load(path)
+    entries = reference.compare(rows, list(FAST))
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4.5))
+    for name, marker in zip(FAST, "osD^"):
+        es = [e for e in entries if e["model"] == name]
+        for foil, fill in (("symmetric", "none"), ("morphing", None)):
+            x = [e[f"cfd_{foil}_thrust_coefficient"] for e in es]
+            y = [e[f"{foil}_thrust_coefficient"] for e in es]
+            axes[0].scatter(x, y, marker=marker, facecolors=fill, label=f"{name}, {foil}" if fill is None else None,
+                            edgecolors=f"C{FAST.index(name)}", color=f"C{FAST.index(name)}")
+        axes[1].scatter([e["cfd_thrust_gain"] for e in es], [e["thrust_gain"] for e in es], marker=marker,
+                        color=f"C{FAST.index(name)}", label=name)
+    for ax, label in zip(axes, ("C_T", "thrust gain")):
+        lims = np.array(ax.get_xlim() + ax.get_ylim())
+        lo, hi = lims.min(), lims.max()
+        ax.plot([lo, hi], [lo, hi], "k--", lw=0.8)
+        ax.set_xlabel(f"{label}, cfd")
+        ax.set_ylabel(f"{label}, fast model")
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=6)
+    fig.suptitle(f"Fast models against the CFD reference set ({len(rows)} points; filled: morphing)", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(FIGURES / "cfd_reference.png", dpi=110)
+    plt.close(fig)
+
+
+def kinsey_dumas():
+    case = kinsey_dumas_case("I")
+    if not finished(case):
+        return
+    h = run_case(case).histories["symmetric"]
+    q = 0.5 * case.flow.density * case.flow.speed**2 * case.foil.chord * case.foil.span
+    phase, w = _cycle(h)
+    fig, ax = plt.subplots(figsize=(7, 4))
+    ax.plot(phase, h.vertical[w] / q, label="C_Y (vertical force)")
+    ax.plot(phase, -h.thrust[w] / q, label="C_X (drag)")
+    ax.plot(phase, -h.power[w] / (q * case.flow.speed), label="C_P (power extracted)")
+    ax.set_xlabel("t / T")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    data = json.loads((DATA / "cfd_validation.json").read_text())["kinsey_dumas"]["I"]
+    ax.set_title(f"Kinsey & Dumas case I (Re 1100, f* 0.14, theta0 76.33 deg): "
+                 f"eta = {100 * data['efficiency']:.1f} % (paper 33.7 %)", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(FIGURES / "cfd_kinsey_dumas.png", dpi=110)
+    plt.close(fig)
+
+
+def main():
+    FIGURES.mkdir(exist_ok=True)
+    verdict_histories()
+    mesh_convergence()
+    reference_scatter()
+    kinsey_dumas()
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,256 @@
+"""The long OpenFOAM runs behind docs/cfd.md: the verdict on the paper's case (mesh and time-step
+study), the reference set, and the validation cases. Each run is cached by flapfoil (an
+interrupted run resumes, a finished one is instant), so every target can be stopped and
+started again; results go to small files in src/flapfoil/data/ (committed), figures to
+docs/figures/.
+
+    python docs/cfd_runs.py run [NAME ...]   # run the plan (or the named runs), most important first
+    python docs/cfd_runs.py write            # data files from every finished run (instant)
+    python docs/cfd_runs.py status           # which runs are finished
+
+The plan: the paper's case at the medium mesh (the verdict), at the coarse one, the reference
+set (St 0.2/0.3/0.4 x alpha_max 15/25 deg + the paper's point, coarse), the validation cases
+(steady NACA 0012, small-amplitude heave against Garrick, Kinsey & Dumas' power extraction),
+the fine mesh, the medium mesh at half the time step (Co 1) and a second camber transition time.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from flapfoil import models
+from flapfoil.case import case_from_dict, derive
+from flapfoil.cfd import reference
+from flapfoil.runner import run_case
+
+ROOT = Path(__file__).resolve().parent.parent
+DATA = ROOT / "src" / "flapfoil" / "data"
+FIGURES = ROOT / "docs" / "figures"
+LEVELS = ("coarse", "medium", "fine")
+
+
+def _case(data: dict):
+    return case_from_dict(data, "cfd run")
+
+
+def paper(mesh="medium", courant=2.0, transition=0.5, cycles=2, settle=1):
+    """The paper's case as the CFD runs it: finite-rate camber over `transition` s."""
+    return _case({"motion": {"camber_schedule": "finite-rate", "camber_transition_time": transition},
+                  "simulation": {"model": "cfd", "cycles": cycles, "settle_cycles": settle},
+                  "cfd": {"mesh": mesh, "max_courant": courant, "keep_case": True}})
+
+
+def timed(case, model="cfd"):
+    start = time.perf_counter()
+    result = run_case(case, model)
+    return result, time.perf_counter() - start
+
+
+def summary(result) -> dict:
+    out = {"thrust_gain": result.thrust_gain}
+    for foil, m in result.metrics.items():
+        out[foil] = {k: m[k] for k in ("mean_thrust_n", "thrust_coefficient", "efficiency", "mean_power_w",
+                                       "mean_power_camber_w", "peak_vertical_n")}
+        runs = result.histories[foil].extra.get("cfd", [{}])
+        out[foil].update({"solver_steps": runs[0].get("steps"), "mean_step_s": runs[0].get("mean_step_s")})
+    return out
+
+
+def richardson(values: dict, cells: dict) -> dict:
+    """Observed order and extrapolated value from three levels (Roache): r from the cell counts
+    (2D: h ~ N^-1/2); None where the convergence is not monotonic."""
+    fc, fm, ff = (values[k] for k in LEVELS)
+    r = math.sqrt(cells["fine"] / cells["medium"])
+    e1, e2 = fm - ff, fc - fm
+    if e1 == 0 or e2 / e1 <= 0:
+        return {"monotonic": False, "ratio": r}
+    p = math.log(e2 / e1) / math.log(r)
+    exact = ff + (ff - fm) / (r**p - 1)
+    return {"monotonic": True, "ratio": r, "order": p, "extrapolated": exact,
+            "medium_error": fm / exact - 1, "gci_fine": 1.25 * abs((ff - fm) / ff) / (r**p - 1)}
+
+
+# --------------------------------------------------------------------------- validation
+
+#: Kinsey & Dumas (2008), AIAA J. 46(6), Table 2 (second-hand, as quoted in later reproductions):
+#: NACA 0015, Re 1100, h0 = c, pivot c/3, heave leading pitch by 90 deg, 72 000 cells.
+KINSEY_DUMAS = {"I": {"f_star": 0.14, "theta0_deg": 76.33, "efficiency": 0.337, "mean_cx": 2.014,
+                      "peak_cy": 1.910, "peak_cm": 0.646}}
+
+
+def kinsey_dumas_case(name="I", mesh="medium", domain=40.0, cycles=2, settle=3):
+    k = KINSEY_DUMAS[name]
+    # their theta (nose down positive) is -theta here, so heave leading their pitch by 90 deg is Psi = +90 deg
+    return _case({"flow": {"speed": 1.0, "viscosity": 0.1 / 1100},
+                  "foil": {"chord": 0.1, "section": "NACA0015", "morph_section": "NACA0015", "pivot": 1 / 3},
+                  "motion": {"frequency_hz": k["f_star"] * 1.0 / 0.1, "heave_over_chord": 1.0,
+                             "pitch_amplitude_deg": k["theta0_deg"], "phase_deg": 90.0},
+                  "simulation": {"model": "cfd", "cycles": cycles, "settle_cycles": settle},
+                  "cfd": {"mesh": mesh, "domain_chords": domain, "keep_case": True}})
+
+
+def steady_case(alpha_deg, mesh="medium"):
+    """A NACA 0012 held at alpha (alpha = -theta), 2 x 8 convective times (settle + measure)."""
+    return _case({"motion": {"frequency_hz": 0.125, "heave_over_chord": 0.0, "pitch_amplitude_deg": 0.0,
+                             "pitch_bias_deg": -alpha_deg},
+                  "simulation": {"model": "cfd", "cycles": 1, "settle_cycles": 1, "steps_per_cycle": 64},
+                  "cfd": {"mesh": mesh, "keep_case": True}})
+
+
+def heave_case(k, h_over_c=0.05, mesh="medium"):
+    """Small-amplitude pure heave at reduced frequency k = pi f c / U."""
+    return _case({"motion": {"frequency_hz": k * 0.1 / (math.pi * 0.1), "heave_over_chord": h_over_c,
+                             "pitch_amplitude_deg": 0.0},
+                  "simulation": {"model": "cfd", "cycles": 2, "settle_cycles": 1},
+                  "cfd": {"mesh": mesh, "keep_case": True}})
+
+
+def plan() -> dict:
+    """Every run, most important first: name -> case."""
+    runs = {"paper_medium": paper("medium"), "paper_coarse": paper("coarse")}
+    runs.update({f"reference_{p.name}": p.case("coarse") for p in reference.POINTS})
+    runs.update({f"steady_{a:g}": steady_case(a) for a in STEADY_ALPHA_DEG})
+    runs.update({"kinsey_dumas_I": kinsey_dumas_case("I")})
+    runs.update({f"heave_k{k:g}": heave_case(k) for k in HEAVE_K})
+    runs.update({"paper_fine": paper("fine"), "paper_medium_co1": paper("medium", courant=1.0),
+                 "paper_medium_transition_1s": paper("medium", transition=1.0)})
+    return runs
+
+
+STEADY_ALPHA_DEG = (0.0, 2.0, 4.0)
+HEAVE_K = (1.0, 2.0)
+
+
+def finished(case) -> bool:
+    from flapfoil.case import setup_of
+    from flapfoil.cfd import solve
+    from flapfoil.models import cfd
+    from flapfoil.runner import FOILS, case_for_model, motion_for
+
+    c = case_for_model(case, "cfd")
+    setup, d = setup_of(c, c.table("cfd")), derive(c)
+    return all(solve.cached(job) for foil in FOILS for job in cfd.jobs(setup, motion_for(c, foil, d)))
+
+
+def run(names):
+    for name, case in plan().items():
+        if names and name not in names:
+            continue
+        result, wall = timed(case)
+        print(f"{name}: gain {result.thrust_gain:.3f}, {wall:.0f} s", flush=True)
+
+
+def write():
+    runs = {name: case for name, case in plan().items() if finished(case)}
+    results = {name: run_case(case) for name, case in runs.items()}
+    write_verdict(results)
+    write_reference(results)
+    write_validation(results)
+
+
+def _wall(result) -> float:
+    return float(sum(h.extra["cfd"][0]["wall_s"] for h in result.histories.values()))
+
+
+def write_verdict(results: dict):
+    out = {"levels": {}, "runs": {}}
+    for level in LEVELS:
+        if f"paper_{level}" in results:
+            r = results[f"paper_{level}"]
+            out["levels"][level] = {**summary(r), "wall_s": _wall(r),
+                                    "cells": r.histories["symmetric"].extra["cfd"][0]["cells"]}
+    if len(out["levels"]) == 3:
+        cells = {k: v["cells"] for k, v in out["levels"].items()}
+        out["richardson_thrust_gain"] = richardson({k: out["levels"][k]["thrust_gain"] for k in LEVELS}, cells)
+        for foil in ("symmetric", "morphing"):
+            out[f"richardson_{foil}_thrust"] = richardson(
+                {k: out["levels"][k][foil]["mean_thrust_n"] for k in LEVELS}, cells)
+    for name in ("paper_medium_co1", "paper_medium_transition_1s"):
+        if name in results:
+            out["runs"][name] = {**summary(results[name]), "wall_s": _wall(results[name])}
+    out["fast_models"] = {}
+    for transition in (0.5, 1.0):
+        for model in models.fast_models():
+            r = run_case(paper(transition=transition), model)
+            out["fast_models"][f"{model}@{transition:g}s"] = {**summary(r), "model": model, "transition_s": transition}
+    _save("cfd_verdict.json", out)
+
+
+def write_reference(results: dict):
+    rows = [reference.row(p, results[f"reference_{p.name}"]) for p in reference.POINTS
+            if f"reference_{p.name}" in results]
+    if not rows:
+        return
+    with open(DATA / "cfd_reference.csv", "w", newline="") as fh:
+        fh.write("# OpenFOAM reference set (flapfoil model cfd, laminar; mesh level in the `mesh` column).\n"
+                 "# Made, extended and resumed by: python docs/cfd_runs.py run && python docs/cfd_runs.py write\n")
+        writer = csv.DictWriter(fh, fieldnames=reference.COLUMNS)
+        writer.writeheader()
+        for row in rows:
+            writer.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in row.items()})
+
+
+def write_validation(results: dict):
+    from flapfoil import polar as polar_of
+    from flapfoil.models.theodorsen import garrick
+
+    out = {"steady": {}, "heave": {}, "kinsey_dumas": {}}
+    alphas = np.array(STEADY_ALPHA_DEG)
+    xfoil = polar_of("NACA0012", re=1e4, alpha=alphas, source="xfoil")
+    neural = polar_of("NACA0012", re=1e4, alpha=alphas, source="neuralfoil")
+    for i, a in enumerate(STEADY_ALPHA_DEG):
+        if f"steady_{a:g}" not in results:
+            continue
+        h = results[f"steady_{a:g}"].histories["symmetric"]
+        w = h.measured
+        out["steady"][f"{a:g}"] = {"cl": float(np.mean(h.cl[..., w])), "cd": float(np.mean(h.cd[..., w])),
+                                   "cl_std": float(np.std(h.cl[..., w])),
+                                   "xfoil_cl": float(xfoil.cl[i]), "xfoil_cd": float(xfoil.cd[i]),
+                                   "neuralfoil_cl": float(neural.cl[i]), "neuralfoil_cd": float(neural.cd[i])}
+    cd0 = out["steady"].get("0", {}).get("cd", float("nan"))
+    for k in HEAVE_K:
+        if f"heave_k{k:g}" not in results:
+            continue
+        case = heave_case(k)
+        d = derive(case)
+        g = garrick(2 * math.pi * d.frequency_hz, case.flow.speed, case.foil.chord, case.foil.pivot,
+                    -1j * d.heave_amplitude, 0.0)
+        m = results[f"heave_k{k:g}"].metrics["symmetric"]
+        out["heave"][f"{k:g}"] = {"thrust_coefficient": m["thrust_coefficient"],
+                                  "garrick_thrust_coefficient": float(g["thrust_coefficient"]),
+                                  "steady_cd0": cd0, "garrick_minus_cd0": float(g["thrust_coefficient"]) - cd0}
+    for name, ref in KINSEY_DUMAS.items():
+        if f"kinsey_dumas_{name}" not in results:
+            continue
+        case = kinsey_dumas_case(name)
+        result = results[f"kinsey_dumas_{name}"]
+        h, m = result.histories["symmetric"], result.metrics["symmetric"]
+        w = h.measured
+        q = 0.5 * case.flow.density * case.flow.speed**2 * case.foil.chord * case.foil.span
+        out["kinsey_dumas"][name] = {
+            "efficiency": m.get("extraction_efficiency"), "swept_height_c": m.get("swept_height_m", 0.0) / case.foil.chord,
+            "mean_cx": float(-np.mean(h.thrust[..., w]) / q), "peak_cy": float(np.max(np.abs(h.vertical[..., w])) / q),
+            "peak_cm": float(np.max(np.abs(h.moment[..., w])) / (q * case.foil.chord)), "reference": ref}
+    _save("cfd_validation.json", out)
+
+
+def _save(name: str, data: dict):
+    (DATA / name).write_text(json.dumps(data, indent=1, sort_keys=True) + "\n")
+
+
+if __name__ == "__main__":
+    command, names = (sys.argv[1:2] or ["status"])[0], sys.argv[2:]
+    if command == "run":
+        run(names)
+    elif command == "write":
+        write()
+    else:
+        for name, case in plan().items():
+            print(f"{name:32s} {'finished' if finished(case) else '-'}")

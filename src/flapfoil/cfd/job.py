@@ -1,0 +1,198 @@
+"""One foil's CFD run: its inputs (`Job`), the OpenFOAM case they make, and the cache key.
+
+The time grid is the History's (whole cycles, `steps_per_cycle` samples a cycle); the rigid
+motion table is the Motion's own samples, so the CFD moves exactly as every other model's
+foil. The mesh is made at the first sample's pose and camber; the tables are relative to it.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+from dataclasses import asdict, dataclass, replace
+from pathlib import Path
+
+import numpy as np
+
+from . import foamcase, mesh, results
+from .geometry import Surface, to_body
+from .table import CfdTable
+
+#: Options that do not change the result (not part of the cache key).
+RESULT_NEUTRAL = ("processes", "keep_case")
+#: Bump when a change of the case files or their reading changes results (invalidates the cache).
+SCHEMA = 2
+
+
+@dataclass(frozen=True, eq=False)
+class Job:
+    family: object
+    chord: float
+    pivot: float
+    span: float
+    speed: float
+    density: float
+    viscosity: float
+    t: np.ndarray            # History time grid (s), whole cycles
+    h: np.ndarray            # heave (m)
+    theta: np.ndarray        # pitch (rad, nose up)
+    delta: np.ndarray        # camber command
+    steps_per_cycle: int
+    options: CfdTable
+
+    @property
+    def morphing(self) -> bool:
+        return bool(np.any(self.delta != self.delta[0]))
+
+    @property
+    def dt(self) -> float:
+        return float(self.t[1] - self.t[0])
+
+    @property
+    def period(self) -> float:
+        return self.dt * self.steps_per_cycle
+
+    @property
+    def end_time(self) -> float:
+        return self.dt * len(self.t)
+
+    @property
+    def level(self) -> mesh.Level:
+        return replace(mesh.LEVELS[self.options.mesh], reynolds=self.speed * self.chord / self.viscosity)
+
+    @property
+    def pose0(self) -> tuple[float, float]:
+        return float(self.h[0]), float(self.theta[0])
+
+    def surface(self) -> Surface:
+        return mesh.foil_surface(self.family, self.level)
+
+    def wall_points(self, surf: Surface, delta: float) -> np.ndarray:
+        """World positions at the mesh's pose of the foil nodes at camber `delta`."""
+        return mesh.place(to_body(surf.points(self.family, delta), self.chord, self.pivot), self.pose0)
+
+    def as_json(self) -> dict:
+        """Everything `flapfoil cfd read` needs to turn the finished case into a History."""
+        return {"schema": SCHEMA, "family": self.family.key, "chord": self.chord, "pivot": self.pivot,
+                "span": self.span, "speed": self.speed, "density": self.density, "viscosity": self.viscosity,
+                "t": self.t.tolist(), "h": self.h.tolist(), "theta": self.theta.tolist(),
+                "delta": self.delta.tolist(), "steps_per_cycle": self.steps_per_cycle,
+                "options": self.options.model_dump(), "thickness": mesh.THICKNESS}
+
+
+def _periodic(x: np.ndarray, extra: int) -> np.ndarray:
+    """x followed by its first `extra` samples (the motion is periodic in whole cycles)."""
+    return np.concatenate([x, x[:extra]])
+
+
+def files(job: Job) -> dict[str, str]:
+    """Path (relative to the case) -> text of every file but the mesh."""
+    o, morphing = job.options, job.morphing
+    n = len(job.t)
+    t_ext = job.dt * np.arange(n + 2)
+    h_min = job.level.surface_le * job.chord
+    v_max = float(np.max(np.hypot(job.speed + np.abs(np.gradient(job.theta, job.t)) * job.chord,
+                                  np.gradient(job.h, job.t))))
+    out = {
+        "system/controlDict": foamcase.control_dict(
+            job.end_time, o.max_courant, max_step=job.period / 400, first_step=0.05 * h_min / v_max,
+            write_interval=job.period / 8, density=job.density,
+            sample_interval=job.dt if morphing else None),
+        "system/fvSchemes": foamcase.fv_schemes(),
+        "system/fvSolution": foamcase.fv_solution(morphing),
+        "system/decomposeParDict": foamcase.decompose_dict(o.processes),
+        "constant/dynamicMeshDict": foamcase.dynamic_mesh_dict(morphing, (0.0, job.pose0[0])),
+        "constant/transportProperties": foamcase.transport_properties(job.viscosity),
+        "constant/turbulenceProperties": foamcase.turbulence_properties(o.turbulence),
+        "constant/motion.dat": foamcase.motion_table(t_ext, _periodic(job.h, 2), _periodic(job.theta, 2)),
+        "flapfoil.json": json.dumps(job.as_json()),
+    }
+    out.update({f"0/{k}": v for k, v in foamcase.initial_fields(
+        job.speed, job.chord, job.viscosity, o.turbulence, morphing).items()})
+    if morphing:
+        out.update(_displacement_files(job))
+    return out
+
+
+def _displacement_files(job: Job) -> dict[str, str]:
+    """Displacement of the foil nodes from the mesh's camber at every sample (linear in time
+    between them). v1912's solidBodyDisplacementLaplacian adds it to the rigidly moved points,
+    in the world frame: so it is the body-frame change of shape turned by the pitch since the
+    mesh's pose (checked against moveDynamicMesh in the tests)."""
+    surf = job.surface()
+    base = job.wall_points(surf, float(job.delta[0]))
+    delta, theta = _periodic(job.delta, 1), _periodic(job.theta, 1)
+    folder = "constant/boundaryData/foil"
+    out = {f"{folder}/points": foamcase.boundary_points(base, mesh.THICKNESS)}
+    for k in range(len(delta)):
+        moved = job.wall_points(surf, float(delta[k])) - base
+        turn = theta[k] - theta[0]
+        c, s = np.cos(turn), np.sin(turn)          # nose-up turn: clockwise
+        moved = np.stack([c * moved[:, 0] + s * moved[:, 1], -s * moved[:, 0] + c * moved[:, 1]], axis=-1)
+        out[f"{folder}/{k * job.dt:.10g}/pointDisplacement"] = foamcase.boundary_displacement(moved)
+    return out
+
+
+def key(job: Job) -> str:
+    """Hash of everything that determines the result: the case files, the mesh inputs, the
+    OpenFOAM version and SCHEMA."""
+    from . import openfoam
+
+    h = hashlib.sha256()
+    mesh_inputs = {"family": job.family.key, "delta0": float(job.delta[0]), "chord": job.chord,
+                   "pivot": job.pivot, "level": asdict(job.level), "domain": job.options.domain_chords,
+                   "pose": job.pose0, "gmsh": _gmsh_version(), "openfoam": openfoam.version(), "schema": SCHEMA}
+    h.update(json.dumps(mesh_inputs, sort_keys=True).encode())
+    meta = job.as_json()
+    meta["options"] = {k: v for k, v in meta["options"].items() if k not in RESULT_NEUTRAL}
+    h.update(json.dumps(meta, sort_keys=True).encode())
+    for name, text in sorted(files(job).items()):
+        if name not in ("system/decomposeParDict", "flapfoil.json"):
+            h.update(name.encode())
+            h.update(text.encode())
+    return h.hexdigest()[:24]
+
+
+def _gmsh_version() -> str:
+    import gmsh
+
+    return gmsh.__version__
+
+
+def write(job: Job, case: Path) -> dict:
+    """Write the complete OpenFOAM case (mesh included) into `case`; returns the mesh check."""
+    case.mkdir(parents=True, exist_ok=True)
+    for name, text in files(job).items():
+        path = case / name
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(text)
+    mesh.polymesh(case, job.family, float(job.delta[0]), job.chord, job.pivot, job.level,
+                  job.options.domain_chords, job.pose0)
+    _write_wall(job, case / results.WALL)
+    report = mesh.check(case)
+    (case / "Allrun").write_text(allrun(job.options.processes))
+    os.chmod(case / "Allrun", 0o755)
+    return report
+
+
+def _write_wall(job: Job, path: Path):
+    """The foil nodes' body-frame positions over a grid of camber commands (for the camber power)."""
+    surf = job.surface()
+    grid = np.linspace(-1.0, 1.0, 201)
+    points = np.stack([to_body(surf.points(job.family, d), job.chord, job.pivot) for d in grid])
+    np.savez(path, delta=grid, points=points)
+
+
+def allrun(processes: int) -> str:
+    """A script that runs the case anywhere OpenFOAM v1912+ is installed (e.g. a cluster)."""
+    parallel = f"""decomposePar -force > log.decomposePar 2>&1
+# run from a subfolder: the mapped foil displacement is looked up relative to it (../constant)
+(cd system && mpirun --allow-run-as-root --oversubscribe -np {processes} pimpleFoam -parallel -case .. > ../log.pimpleFoam 2>&1)"""
+    return f"""#!/usr/bin/env bash
+# OpenFOAM case written by flapfoil (`flapfoil cfd read` turns the finished case into results).
+set -euo pipefail
+cd "$(dirname "$0")"
+export WM_PROJECT_DIR=${{WM_PROJECT_DIR:-/usr/share/openfoam}}
+{parallel if processes > 1 else "pimpleFoam > log.pimpleFoam 2>&1"}
+"""

@@ -1,0 +1,147 @@
+"""Run a CFD job: cache, mesh, solver (serial or MPI) with a progress bar, resume, results.
+
+Results are cached under the user cache directory by `job.key`: the same job again is
+instant. An interrupted run keeps its case there and resumes from the last written time.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+import shutil
+import subprocess
+import sys
+import time
+from dataclasses import replace
+from contextlib import nullcontext
+from pathlib import Path
+
+from . import foamcase, openfoam, results
+from . import job as jobs
+from .openfoam import SolverError
+
+RESULT = "result.npz"
+MESH_REPORT = "mesh.json"
+#: A time step below this fraction of the period means the solver has diverged.
+COLLAPSED_STEP = 1e-7
+
+
+def cache_root() -> Path:
+    from ..polars.cache import cache_dir
+
+    return cache_dir() / "cfd"
+
+
+def run(job: jobs.Job, progress: bool | None = None) -> results.Forces:
+    """The forces of `job` on its time grid (cached)."""
+    openfoam.require("gmshToFoam", "checkMesh", "pimpleFoam")
+    case = cache_root() / jobs.key(job)
+    done = case / RESULT
+    if done.exists():
+        return results.Forces.load(done)
+    if not (case / MESH_REPORT).exists():
+        if case.exists():
+            shutil.rmtree(case)
+        report = jobs.write(job, case)
+        (case / MESH_REPORT).write_text(json.dumps(report))
+    start = time.perf_counter()
+    forces = replace(solve(case, job.options.processes, job.end_time, progress), wall_s=time.perf_counter() - start,
+                     cells=json.loads((case / MESH_REPORT).read_text())["cells"])
+    forces.save(done)
+    if not job.options.keep_case:
+        for child in case.iterdir():
+            if child.name not in (RESULT, "flapfoil.json", MESH_REPORT):
+                shutil.rmtree(child) if child.is_dir() else child.unlink()
+    return forces
+
+
+def cached(job: jobs.Job) -> bool:
+    """Whether the job's result is in the cache (a run would be instant)."""
+    return (cache_root() / jobs.key(job) / RESULT).exists()
+
+
+def solve(case: Path, processes: int, end_time: float, progress: bool | None = None) -> results.Forces:
+    """Run a written case to its end time (resuming from its latest written time) and read its forces."""
+    march(case, processes, end_time, progress)
+    return results.read(case, json.loads((case / "flapfoil.json").read_text()))
+
+
+def march(case: Path, processes: int, until: float, progress: bool | None = None):
+    """Run pimpleFoam on a written case from its latest written time to `until` (s)."""
+    control = case / "system" / "controlDict"
+    control.write_text(re.sub(r"endTime [^;]+;", f"endTime {until:.10g};", control.read_text(), count=1))
+    _restartable(case)
+    if processes > 1:
+        decomposed = len(list(case.glob("processor*")))
+        if decomposed and decomposed != processes:
+            raise SolverError(f"{case} was decomposed for {decomposed} MPI ranks; resume it with "
+                              f"cfd.processes = {decomposed}")
+        if not decomposed:
+            (case / "system" / "decomposeParDict").write_text(foamcase.decompose_dict(processes))
+            openfoam.run(["decomposePar", "-force"], case, "decomposePar")
+    cmd = openfoam.mpi_prefix(processes) + ["pimpleFoam"] + (["-parallel"] if processes > 1 else [])
+    # in parallel the mapped foil displacement is looked up relative to the working folder
+    # (../constant/boundaryData): start the solver one level below the case
+    cwd = case / "system" if processes > 1 else case
+    period = json.loads((case / "flapfoil.json").read_text())
+    period = period["t"][1] * period["steps_per_cycle"]
+    _follow(cmd + ["-case", str(case)], cwd, case / "log.pimpleFoam", until, period,
+            sys.stderr.isatty() if progress is None else progress)
+
+
+_MAPPED_VALUE = re.compile(r"(foil\s*\{[^{}]*?value\s+)nonuniform\s+List<vector>\s*\d+\s*\([^;]*?\)\s*;", re.S)
+
+
+def _restartable(case: Path):
+    """v1912 cannot read back the written state of the foil's timeVaryingMappedFixedValue
+    point patch ("compound has already been transferred"): in the latest written time of the
+    case (and of each processor folder) its value is reset to zero; the boundary condition
+    recomputes it from constant/boundaryData at the first step."""
+    for folder in [case, *case.glob("processor*")]:
+        times = [p for p in folder.iterdir() if (p / "pointDisplacement").exists() and p.name != "0"]
+        if times:
+            latest = max(times, key=lambda p: float(p.name)) / "pointDisplacement"
+            latest.write_text(_MAPPED_VALUE.sub(r"\1uniform (0 0 0);", latest.read_text()))
+
+
+_TIME = re.compile(r"^Time = ([0-9.eE+-]+)")
+_STEP = re.compile(r"^deltaT = ([0-9.eE+-]+)")
+
+
+def _follow(cmd: list[str], cwd: Path, log: Path, end_time: float, period: float, progress: bool):
+    """Run the solver, following its log: a progress bar of simulated time; divergence (a
+    collapsing time step, a non-zero exit) is a SolverError with the last log lines."""
+    bar = _bar(progress)
+    with bar as b, open(log, "a") as fh:
+        task = b.add_task("cfd", total=end_time) if b is not None else None
+        proc = subprocess.Popen(cmd, cwd=cwd, env=openfoam.environment(), stdout=subprocess.PIPE,
+                                stderr=subprocess.STDOUT, text=True, bufsize=1)
+        try:
+            for line in proc.stdout:
+                fh.write(line)
+                step = _STEP.match(line)
+                if step and float(step.group(1)) < COLLAPSED_STEP * period:
+                    proc.terminate()
+                    proc.wait()
+                    raise SolverError(f"pimpleFoam diverged (time step {float(step.group(1)):.3g} s) in "
+                                      f"{log.parent}:\n{openfoam.tail(log)}")
+                now = _TIME.match(line)
+                if now and task is not None:
+                    b.update(task, completed=float(now.group(1)))
+        except BaseException:
+            if proc.poll() is None:
+                proc.terminate()
+                proc.wait()
+            raise
+        code = proc.wait()
+    if code != 0:
+        raise SolverError(f"pimpleFoam failed (exit {code}); case kept in {log.parent}:\n{openfoam.tail(log)}")
+
+
+def _bar(progress: bool):
+    if not progress:
+        return nullcontext(None)
+    from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
+
+    return Progress(TextColumn("cfd: simulated {task.completed:.3f} / {task.total:.3f} s"), BarColumn(),
+                    TimeRemainingColumn(), transient=True)

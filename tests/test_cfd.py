@@ -1,0 +1,303 @@
+"""The OpenFOAM model: real gmsh meshes, real checkMesh, moveDynamicMesh and pimpleFoam runs
+(serial and MPI) over short stretches of simulated time, and the CLI around them."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+import os
+import re
+import shutil
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from cli_helpers import run_subprocess
+from flapfoil.case import case_from_dict, derive, setup_of
+from flapfoil.cfd import foamcase, mesh, openfoam, results, solve
+from flapfoil.cfd import job as jobs
+from flapfoil.errors import InputError
+from flapfoil.models import cfd
+from flapfoil.runner import case_for_model, motion_for, run_case
+from flapfoil.sections import section_family
+
+#: A quick case: k = 2 pi (one cycle is half a convective time), coarse mesh, small domain.
+QUICK = {"motion": {"frequency_hz": 2.0, "heave_over_chord": 0.1, "pitch_amplitude_deg": 10.0,
+                    "camber_transition_time": 0.05},
+         "simulation": {"model": "cfd", "cycles": 1, "settle_cycles": 0, "steps_per_cycle": 64},
+         "cfd": {"mesh": "coarse", "domain_chords": 8}}
+SHORT = 0.08  # s of simulated time in the short runs (0.16 cycle; a state is written at T/8 = 0.0625 s)
+
+
+def _job(data, foil="morphing", **cfd_options):
+    """The CFD job of one foil of a case (its [cfd] table updated by `cfd_options`)."""
+    data = {**data, "cfd": {**data.get("cfd", {}), **cfd_options}}
+    case = case_for_model(case_from_dict(data), "cfd")
+    return cfd.jobs(setup_of(case, case.table("cfd")), motion_for(case, foil, derive(case)))[0]
+
+
+def _mirrored(job):
+    return dataclasses.replace(job, h=-job.h, theta=-job.theta, delta=-job.delta)
+
+
+def _short_run(job, folder, processes=1, until=SHORT):
+    jobs.write(job, folder)
+    solve.march(folder, processes, until, progress=False)
+    return results.table(folder / "postProcessing" / "forces", "force.dat")
+
+
+# --------------------------------------------------------------------------- set-up and input
+
+
+def test_sign_pitch_runs_as_finite_rate_and_sign_alpha_is_refused():
+    case = case_for_model(case_from_dict({}), "cfd")
+    assert case.motion.camber_schedule == "finite-rate" and case.simulation.model == "cfd"
+    assert case.motion.camber_transition_time == 0.5
+    with pytest.raises(InputError, match="camber_schedule.*sign-alpha"):
+        case_for_model(case_from_dict({"motion": {"camber_schedule": "sign-alpha"}}), "cfd")
+
+
+def test_cfd_needs_no_polar_even_where_no_polar_source_has_one():
+    """Re = 1100 (Kinsey & Dumas' regime): no polar source is confident there; the CFD builds none."""
+    from flapfoil.runner import model_polars
+
+    case = case_for_model(case_from_dict({"flow": {"speed": 1.0, "viscosity": 9.09e-5},
+                                         "motion": {"camber_transition_time": 0.1}}), "cfd")
+    assert model_polars(case, "cfd") is None
+    with pytest.raises(InputError, match="Re = 1100"):
+        model_polars(case, "quasi-steady")
+
+
+@pytest.mark.parametrize("table,message", [({"mesh": "huge"}, "cfd.mesh"), ({"processes": 0}, "cfd.processes"),
+                                           ({"max_courant": -1}, "cfd.max_courant"),
+                                           ({"turbulence": "LES"}, "cfd.turbulence")])
+def test_bad_cfd_values_exit_2(tmp_path, table, message):
+    f = tmp_path / "c.toml"
+    f.write_text("[cfd]\n" + "\n".join(f"{k} = {json.dumps(v)}" for k, v in table.items()))
+    code, _, err = run_subprocess(["run", f, "--model", "cfd", "--json"])
+    assert code == 2 and message in err and "Traceback" not in err and len(err.strip().splitlines()) == 1
+
+
+def test_missing_openfoam_is_exit_2_with_the_install_line(tmp_path):
+    env = {**os.environ, "PATH": str(Path(sys.executable).parent)}
+    code, _, err = run_subprocess(["run", "--model", "cfd", "--json"], env=env)
+    assert code == 2 and openfoam.INSTALL in err
+
+
+def test_motion_table_is_relative_to_the_first_pose():
+    t = np.array([0.0, 0.1, 0.2])
+    rows = re.findall(r"\(([-\d.e]+) \(\(0 ([-\d.e]+) 0\) \(0 0 ([-\d.e]+)\)\)\)",
+                      foamcase.motion_table(t, np.array([-0.05, 0.0, 0.05]), np.radians([0.0, 10.0, 5.0])))
+    values = np.array(rows, dtype=float)
+    np.testing.assert_allclose(values[:, 1], [0.0, 0.05, 0.1])
+    np.testing.assert_allclose(values[:, 2], [0.0, -10.0, -5.0])   # nose up is clockwise
+
+
+def test_cache_key_follows_the_inputs_not_the_rank_count():
+    base = _job(QUICK)
+    assert jobs.key(base) == jobs.key(_job(QUICK, processes=4))
+    assert jobs.key(base) != jobs.key(_job(QUICK, mesh="medium"))
+    assert jobs.key(base) != jobs.key(_mirrored(base))
+    assert jobs.key(base) != jobs.key(_job(QUICK, "symmetric"))
+
+
+# --------------------------------------------------------------------------- meshes
+
+#: Cells of the paper's section pair at each level (docs/cfd.md), +-5 %.
+CELLS = {"coarse": 13_000, "medium": 25_900, "fine": 53_000}
+
+
+@pytest.mark.parametrize("level", list(mesh.LEVELS))
+def test_checkmesh_passes_at_every_level_and_both_extreme_cambers(tmp_path, level):
+    family = section_family("NACA0012", "NACA6412")
+    for delta in (-1.0, 1.0):
+        case = tmp_path / f"{delta:+g}"
+        (case / "system").mkdir(parents=True)
+        for name, text in (("controlDict", foamcase.control_dict(1, 1, 1, 1, 1, 1000, None)),
+                           ("fvSchemes", foamcase.fv_schemes()), ("fvSolution", foamcase.fv_solution(False))):
+            (case / "system" / name).write_text(text)
+        surf = mesh.polymesh(case, family, delta, 0.1, 1 / 3, mesh.LEVELS[level], 20.0, (0.0, 0.0))
+        report = mesh.check(case)
+        assert report["ok"], report
+        assert report["cells"] == pytest.approx(CELLS[level], rel=0.05)
+        assert report["max_non_orthogonality_deg"] < 60, report   # checkMesh itself warns at 70
+        assert np.all(np.diff(surf.x[: np.argmin(surf.x) + 1]) < 0)   # upper surface TE -> LE
+
+
+def test_the_mesh_is_deterministic(tmp_path):
+    """The same inputs give the same mesh file, node for node (the solver's iterations follow
+    the numbering, so a reordered mesh would move the results at the solver's tolerance)."""
+    family = section_family("NACA0012", "NACA6412")
+    files = [tmp_path / f"{i}.msh" for i in range(2)]
+    for f in files:
+        mesh.write_msh(f, family, 0.5, 0.1, 1 / 3, mesh.LEVELS["coarse"], 20.0, (0.01, 0.2))
+    assert files[0].read_bytes() == files[1].read_bytes()
+
+
+def _points(case: Path, time: str) -> np.ndarray:
+    text = (case / time / "polyMesh" / "points").read_text()
+    body = text[text.index("(", text.index("}")) + 1:]
+    return np.array(re.findall(r"\(([-\d.eE+]+) ([-\d.eE+]+) [-\d.eE+]+\)", body), dtype=float)
+
+
+def test_morphing_cycle_keeps_the_mesh_valid_and_the_camber_arrives(tmp_path):
+    """moveDynamicMesh over a whole cycle of the paper's morphing motion: checkMesh passes at
+    every eighth of it, and the foil nodes sit where the section family puts them at delta(t)."""
+    job = _job({"simulation": {"cycles": 1, "settle_cycles": 0, "steps_per_cycle": 64}, "cfd": {"mesh": "coarse"}})
+    case = tmp_path / "morph"
+    jobs.write(job, case)
+    control = case / "system" / "controlDict"
+    text = control.read_text().replace("adjustTimeStep yes", "adjustTimeStep no").replace("writeFormat binary",
+                                                                                        "writeFormat ascii")
+    text = re.sub(r"deltaT [^;]+;", f"deltaT {job.period / 64:.10g};", text, count=1)
+    text = re.sub(r"writeInterval [^;]+;", f"writeInterval {job.period / 8:.10g};", text, count=1)
+    control.write_text(text.replace("purgeWrite 2;", "purgeWrite 0;"))
+    openfoam.run(["moveDynamicMesh", "-noFunctionObjects"], case, "moveDynamicMesh")
+    times = sorted((p.name for p in case.iterdir() if p.name[0].isdigit() and (p / "polyMesh" / "points").exists()),
+                   key=float)
+    assert len(times) == 8
+    surf = job.surface()
+    for time in times:
+        assert mesh.check(case, time)["ok"], time
+        k = int(round(float(time) / job.dt)) % len(job.t)
+        body = mesh.place(job.wall_points(surf, float(job.delta[k])), (0.0, 0.0))
+        # the rigid motion on top: from the mesh's pose to the pose at t
+        c, s = math.cos(job.theta[k] - job.theta[0]), math.sin(job.theta[k] - job.theta[0])
+        x, y = body[:, 0], body[:, 1] - job.h[0]
+        expected = np.stack([c * x + s * y, -s * x + c * y + job.h[k]], axis=-1)
+        pts = _points(case, time)
+        gap = np.min(np.linalg.norm(pts[None, :, :2] - expected[:, None, :], axis=-1), axis=1)
+        assert np.max(gap) < 1e-6 * job.chord, (time, np.max(gap))
+    assert np.ptp(job.delta) == 2.0   # the cycle went through both extreme cambers
+
+
+# --------------------------------------------------------------------------- short solver runs
+
+
+@pytest.fixture(scope="module")
+def serial_run(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("cfd") / "serial"
+    return _job(QUICK), folder, _short_run(_job(QUICK), folder)
+
+
+def test_short_run_forces_are_finite_and_the_foil_pushes_water(serial_run):
+    job, _, force = serial_run
+    assert force[-1, 0] == pytest.approx(SHORT, abs=0.01 * SHORT)   # the step lands within 1 %
+    assert np.all(np.isfinite(force)) and len(force) > 20
+    # heaving up (h_dot > 0 after the start) the foil pushes water up: the water pushes it down
+    late = force[:, 0] > 0.5 * SHORT
+    assert np.mean(force[late, 2]) < 0
+
+
+def test_mirrored_motion_mirrors_the_forces(serial_run, tmp_path):
+    """Heave, pitch and camber mirrored (docs/conventions.md): thrust unchanged, vertical force
+    reversed, up to the mesh's own asymmetry (gmsh's unstructured cells are not mirror images)."""
+    job, _, force = serial_run
+    mirrored = _short_run(_mirrored(job), tmp_path / "mirror")
+    at = lambda f, col: np.interp(job.t[job.t <= SHORT], f[:, 0], f[:, col])  # noqa: E731
+    keep = job.t[job.t <= SHORT] > 0.02       # past the impulsive start
+    scale = np.max(np.abs(at(force, 2)[keep]))
+    np.testing.assert_allclose(at(mirrored, 1)[keep], at(force, 1)[keep], atol=0.03 * scale)
+    np.testing.assert_allclose(at(mirrored, 2)[keep], -at(force, 2)[keep], atol=0.03 * scale)
+
+
+MPI_STRETCH = 0.02  # s: a few dozen steps (two ranks on a shared 2-core machine wait on each other)
+
+
+def test_mpi_run_matches_the_serial_run(serial_run, tmp_path):
+    """2 MPI ranks (decomposePar, mapped foil displacement found from a sub-folder): the serial
+    run's loads over the same first steps, the camber ramp and the impulsive start included."""
+    job, _, force = serial_run
+    parallel = _short_run(job, tmp_path / "mpi", processes=2, until=MPI_STRETCH)
+    t = parallel[(parallel[:, 0] > 0.002) & (parallel[:, 0] < MPI_STRETCH), 0]
+    for col in (1, 2):
+        scale = np.max(np.abs(np.interp(t, force[:, 0], force[:, col])))
+        np.testing.assert_allclose(np.interp(t, parallel[:, 0], parallel[:, col]),
+                                   np.interp(t, force[:, 0], force[:, col]), atol=0.01 * scale)
+
+
+def test_a_run_continues_from_its_last_written_time(serial_run):
+    """The fixture's run stopped at SHORT; marching on restarts from its last written time
+    (0.0625 s, every period / 8): the restart recomputes (0.0625, SHORT] as the first run did
+    (the morphing wall's mapped displacement included, which v1912 cannot read back as written)."""
+    job, folder, force = serial_run
+    solve.march(folder, 1, SHORT + 0.01, progress=False)
+    starts = sorted((p.name for p in (folder / "postProcessing" / "forces").iterdir()), key=float)
+    assert starts == ["0", "0.0625"]
+    again = results.table(folder / "postProcessing" / "forces" / "0.0625", "force.dat")
+    assert again[0, 0] > 0.0625 and again[-1, 0] == pytest.approx(SHORT + 0.01, abs=0.01 * SHORT)
+    t = job.t[(job.t > 0.065) & (job.t <= SHORT - 0.002)]
+    scale = np.max(np.abs(force[:, 2][force[:, 0] > 0.02]))
+    np.testing.assert_allclose(np.interp(t, again[:, 0], again[:, 2]), np.interp(t, force[:, 0], force[:, 2]),
+                               atol=0.01 * scale)
+
+
+def test_camber_power_is_the_pressure_work_of_the_morphing_wall(serial_run):
+    """Sampled every History step while the camber moves; zero-motion checks: a rigid wall does no work."""
+    job, folder, _ = serial_run
+    meta = json.loads((folder / "flapfoil.json").read_text())
+    meta = {**meta, "t": meta["t"][:10], "h": meta["h"][:10], "theta": meta["theta"][:10], "delta": meta["delta"][:10]}
+    power = results.camber_power(folder, meta)
+    moving = np.flatnonzero(np.gradient(np.asarray(meta["delta"]), np.asarray(meta["t"])) != 0)
+    assert np.all(power[moving[moving > 0]] != 0) and np.all(np.isfinite(power))
+    with np.load(folder / results.WALL) as z:
+        grid, shapes = z["delta"], z["points"]
+    poly, v = shapes[100], (shapes[101] - shapes[100]) / (grid[101] - grid[100])   # delta rising from 0
+    mid = 0.5 * (poly + np.roll(poly, -1, axis=0))
+    # the family keeps the enclosed area at every camber: a uniform pressure does no work
+    uniform = results._pressure_work(poly, v, mid, np.ones(len(poly)))
+    assert abs(uniform) < 1e-9 * np.sum(np.abs(v))
+    # rising delta bulges the foil toward -y (docs/conventions.md): pressure below it resists
+    below = results._pressure_work(poly, v, mid, (mid[:, 1] < 0).astype(float))
+    assert below > 0
+
+
+# --------------------------------------------------------------------------- the whole path
+
+
+#: One whole cycle in about a hundred solver steps: T = 0.1 s, small heave and pitch.
+TINY = {**QUICK, "motion": {**QUICK["motion"], "frequency_hz": 10.0, "heave_over_chord": 0.02,
+                             "pitch_amplitude_deg": 3.0, "camber_transition_time": 0.02},
+        "cfd": {"mesh": "coarse", "domain_chords": 6}}
+
+
+def test_flapfoil_run_cfd_json_contract_cache_and_cluster_round_trip(tmp_path):
+    f = tmp_path / "tiny.toml"
+    f.write_text("\n".join(f"[{table}]\n" + "\n".join(f"{k} = {json.dumps(v)}" for k, v in values.items())
+                           for table, values in TINY.items()))
+    code, out, err = run_subprocess(["run", f, "--model", "cfd", "--json"])
+    assert code == 0, err
+    doc = json.loads(out)
+    assert doc["model"] == "cfd" and doc["case"]["motion"]["camber_schedule"] == "finite-rate"
+    for foil in ("symmetric", "morphing"):
+        m = doc["foils"][foil]
+        assert all(np.isfinite(m[k]) for k in ("mean_thrust_n", "mean_vertical_n", "thrust_coefficient"))
+    again = run_subprocess(["run", f, "--model", "cfd", "--json"])
+    assert again[0] == 0 and json.loads(again[1]) == doc            # cached: the same numbers
+    # the same case written for a cluster, run by its own Allrun, read back: the same numbers
+    code, _, err = run_subprocess(["cfd", "write", f, "--out", tmp_path / "cluster"])
+    assert code == 0, err
+    unread = run_subprocess(["cfd", "read", tmp_path / "cluster", "--json"])
+    assert unread[0] == 2 and "Allrun" in unread[2]
+    for foil in ("symmetric", "morphing"):
+        import subprocess
+
+        subprocess.run([str(tmp_path / "cluster" / foil / "Allrun")], check=True, env=openfoam.environment())
+    code, out, err = run_subprocess(["cfd", "read", tmp_path / "cluster", "--json"])
+    assert code == 0, err
+    read = json.loads(out)
+    for foil in ("symmetric", "morphing"):
+        assert read["foils"][foil]["mean_thrust_n"] == pytest.approx(doc["foils"][foil]["mean_thrust_n"], rel=1e-6)
+
+
+def test_solver_failure_is_exit_1_with_the_log_and_the_kept_case(tmp_path):
+    job = _job(QUICK)
+    folder = tmp_path / "broken"
+    jobs.write(job, folder)
+    shutil.rmtree(folder / "0")                       # no initial fields: pimpleFoam stops
+    with pytest.raises(openfoam.SolverError, match=re.escape(str(folder))) as err:
+        solve.march(folder, 1, SHORT, progress=False)
+    assert "FOAM" in str(err.value)
