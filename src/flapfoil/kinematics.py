@@ -96,6 +96,8 @@ def pitch_from_alpha_max(alpha_max, speed, frequency, h0, psi):
     gamma_max = float(np.arctan(TWO_PI * frequency * h0 / speed))
     if gamma_max == 0.0:
         return float(alpha_max)
+    if abs(alpha_max - gamma_max) <= 1e-12 * max(1.0, gamma_max):
+        return 0.0   # pure heave reaches alpha_max = gamma_max (no root search at round-off level)
     excess = lambda th: _alpha_max(th, speed, frequency, h0, psi) - alpha_max  # noqa: E731
     if 0.0 < alpha_max <= gamma_max and excess(gamma_max) < 0:
         # single crossing in [0, gamma_max]: no need to locate the minimum first
