@@ -16,7 +16,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "docs"))
 
-from cfd_runs import LEVELS, finished, paper  # noqa: E402
+from cfd_runs import LEVELS, finished, paper, plan  # noqa: E402
 
 from flapfoil.case import derive, setup_of  # noqa: E402
 from flapfoil.cfd import job as jobs  # noqa: E402
@@ -27,8 +27,9 @@ from flapfoil.runner import case_for_model, motion_for, run_case  # noqa: E402
 
 def per_level():
     print("level   cells   steps/cycle   wall s/cycle (serial, both foils: sum)")
+    runs = plan()
     for level in LEVELS:
-        case = paper(level)
+        case, _ = runs[f"paper_{level}"]
         if not finished(case):
             print(f"{level:7s} (not run yet: python docs/cfd_runs.py run paper_{level})")
             continue

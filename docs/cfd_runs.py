@@ -17,6 +17,7 @@ the fine mesh, the medium mesh at half the time step (Co 1) and a second camber 
 from __future__ import annotations
 
 import csv
+import dataclasses
 import json
 import math
 import sys
@@ -28,7 +29,7 @@ import numpy as np
 from flapfoil import models
 from flapfoil.case import case_from_dict, derive
 from flapfoil.cfd import reference
-from flapfoil.runner import run_case
+from flapfoil.runner import FOILS, RunResult, case_for_model, foil_metrics, model_polars, run_case, simulate_foil
 
 ROOT = Path(__file__).resolve().parent.parent
 DATA = ROOT / "src" / "flapfoil" / "data"
@@ -47,13 +48,23 @@ def paper(mesh="medium", courant=2.0, transition=0.5, cycles=2, settle=1):
                   "cfd": {"mesh": mesh, "max_courant": courant, "keep_case": True}})
 
 
-def timed(case, model="cfd"):
-    start = time.perf_counter()
-    result = run_case(case, model)
-    return result, time.perf_counter() - start
+#: the validation cases need the symmetric foil only (the morphing one would double their cost)
+SYMMETRIC = ("symmetric",)
+
+
+def run_foils(case, foils=FOILS, model="cfd") -> RunResult:
+    """`runner.run_case` restricted to `foils` (a RunResult holding those foils only)."""
+    if tuple(foils) == FOILS:
+        return run_case(case, model)
+    case = case_for_model(case, model)
+    d = derive(case)
+    polars = model_polars(case, model, d)
+    histories = {foil: simulate_foil(case, foil, polars, model, d) for foil in foils}
+    return RunResult(case, d, model, histories, {f: foil_metrics(case, f, h, d) for f, h in histories.items()})
 
 
 def summary(result) -> dict:
+    """Metrics of both foils, the gain and the solver's cost, of a finished paper's-case run."""
     out = {"thrust_gain": result.thrust_gain}
     for foil, m in result.metrics.items():
         out[foil] = {k: m[k] for k in ("mean_thrust_n", "thrust_coefficient", "efficiency", "mean_power_w",
@@ -85,20 +96,21 @@ KINSEY_DUMAS = {"I": {"f_star": 0.14, "theta0_deg": 76.33, "efficiency": 0.337, 
                       "peak_cy": 1.910, "peak_cm": 0.646}}
 
 
-def kinsey_dumas_case(name="I", mesh="medium", domain=40.0, cycles=2, settle=3):
+def kinsey_dumas_case(name="I", mesh="coarse", domain=40.0, cycles=2, settle=2):
     k = KINSEY_DUMAS[name]
     # their theta (nose down positive) is -theta here, so heave leading their pitch by 90 deg is Psi = +90 deg
     return _case({"flow": {"speed": 1.0, "viscosity": 0.1 / 1100},
                   "foil": {"chord": 0.1, "section": "NACA0015", "morph_section": "NACA0015", "pivot": 1 / 3},
                   "motion": {"frequency_hz": k["f_star"] * 1.0 / 0.1, "heave_over_chord": 1.0,
-                             "pitch_amplitude_deg": k["theta0_deg"], "phase_deg": 90.0},
+                             "pitch_amplitude_deg": k["theta0_deg"], "phase_deg": 90.0,
+                             "camber_transition_time": 0.05},   # no camber change (one section)
                   "simulation": {"model": "cfd", "cycles": cycles, "settle_cycles": settle},
                   "cfd": {"mesh": mesh, "domain_chords": domain, "keep_case": True}})
 
 
 def steady_case(alpha_deg, mesh="medium"):
-    """A NACA 0012 held at alpha (alpha = -theta), 2 x 8 convective times (settle + measure)."""
-    return _case({"motion": {"frequency_hz": 0.125, "heave_over_chord": 0.0, "pitch_amplitude_deg": 0.0,
+    """A NACA 0012 held at alpha (alpha = -theta), 2 x 5 convective times (settle + measure)."""
+    return _case({"motion": {"frequency_hz": 0.2, "heave_over_chord": 0.0, "pitch_amplitude_deg": 0.0,
                              "pitch_bias_deg": -alpha_deg},
                   "simulation": {"model": "cfd", "cycles": 1, "settle_cycles": 1, "steps_per_cycle": 64},
                   "cfd": {"mesh": mesh, "keep_case": True}})
@@ -113,43 +125,64 @@ def heave_case(k, h_over_c=0.05, mesh="medium"):
 
 
 def plan() -> dict:
-    """Every run, most important first: name -> case."""
-    runs = {"paper_medium": paper("medium"), "paper_coarse": paper("coarse")}
-    runs.update({f"reference_{p.name}": p.case("coarse") for p in reference.POINTS})
-    runs.update({f"steady_{a:g}": steady_case(a) for a in STEADY_ALPHA_DEG})
-    runs.update({"kinsey_dumas_I": kinsey_dumas_case("I")})
-    runs.update({f"heave_k{k:g}": heave_case(k) for k in HEAVE_K})
-    runs.update({"paper_fine": paper("fine"), "paper_medium_co1": paper("medium", courant=1.0),
-                 "paper_medium_transition_1s": paper("medium", transition=1.0)})
+    """Every run, most important first: name -> (case, foils). The mesh and time-step study
+    compares 1 settling + 1 measured cycle at every level (the issue's coarse cost target; the
+    medium level's is the first measured cycle of the verdict's run, `first_cycles`); the coarse
+    paper's case is also the paper's point of the reference set (the same run, cached once)."""
+    runs = {"paper_medium": (paper("medium"), FOILS), "paper_coarse": (paper("coarse", cycles=1), FOILS)}
+    runs.update({f"reference_{p.name}": (p.case("coarse"), FOILS) for p in reference.POINTS})
+    runs.update({"paper_coarse_transition_1s": (paper("coarse", transition=1.0, cycles=1), FOILS)})
+    runs.update({f"steady_{a:g}": (steady_case(a), SYMMETRIC) for a in STEADY_ALPHA_DEG})
+    runs.update({f"heave_k{k:g}": (heave_case(k), SYMMETRIC) for k in HEAVE_K})
+    runs.update({"kinsey_dumas_I": (kinsey_dumas_case("I"), SYMMETRIC)})
+    runs.update({"paper_fine": (paper("fine", cycles=1), FOILS),
+                 "paper_coarse_co1": (paper("coarse", courant=1.0, cycles=1), FOILS)})
     return runs
+
+
+def first_cycles(result: RunResult, cycles: int) -> RunResult:
+    """`result` as if the run had stopped after `cycles` measured cycles (the solver's history
+    up to there does not depend on where the run ends)."""
+    case = result.case.model_copy(deep=True)
+    case.simulation.cycles = cycles
+    histories = {}
+    for foil, h in result.histories.items():
+        n = h.steps_per_cycle * (h.settle_cycles + cycles)
+        cut = lambda x: x[..., :n] if isinstance(x, np.ndarray) and x.shape[-1:] == h.t.shape[-1:] else x  # noqa: E731
+        histories[foil] = dataclasses.replace(
+            h, **{f.name: cut(getattr(h, f.name)) for f in dataclasses.fields(h) if f.name not in ("parts", "extra")},
+            parts={k: cut(v) for k, v in h.parts.items()})
+    return RunResult(case, result.derived, result.model, histories,
+                     {f: foil_metrics(case, f, hh, result.derived) for f, hh in histories.items()})
 
 
 STEADY_ALPHA_DEG = (0.0, 2.0, 4.0)
 HEAVE_K = (1.0, 2.0)
 
 
-def finished(case) -> bool:
+def finished(case, foils=FOILS) -> bool:
     from flapfoil.case import setup_of
     from flapfoil.cfd import solve
     from flapfoil.models import cfd
-    from flapfoil.runner import FOILS, case_for_model, motion_for
+    from flapfoil.runner import motion_for
 
     c = case_for_model(case, "cfd")
     setup, d = setup_of(c, c.table("cfd")), derive(c)
-    return all(solve.cached(job) for foil in FOILS for job in cfd.jobs(setup, motion_for(c, foil, d)))
+    return all(solve.cached(job) for foil in foils for job in cfd.jobs(setup, motion_for(c, foil, d)))
 
 
 def run(names):
-    for name, case in plan().items():
+    for name, (case, foils) in plan().items():
         if names and name not in names:
             continue
-        result, wall = timed(case)
-        print(f"{name}: gain {result.thrust_gain:.3f}, {wall:.0f} s", flush=True)
+        start = time.perf_counter()
+        result = run_foils(case, foils)
+        gain = f"gain {result.thrust_gain:.3f}, " if len(foils) == 2 else ""
+        print(f"{name}: {gain}{time.perf_counter() - start:.0f} s", flush=True)
 
 
 def write():
-    runs = {name: case for name, case in plan().items() if finished(case)}
-    results = {name: run_case(case) for name, case in runs.items()}
+    results = {name: run_foils(case, foils) for name, (case, foils) in plan().items() if finished(case, foils)}
     write_verdict(results)
     write_reference(results)
     write_validation(results)
@@ -160,27 +193,46 @@ def _wall(result) -> float:
 
 
 def write_verdict(results: dict):
-    out = {"levels": {}, "runs": {}}
+    """cfd_verdict.json: the medium run (1 + 2 cycles), the mesh study (1 + 1 cycles at every
+    level, Richardson where monotonic), the time step and camber transition studies (coarse)
+    and the fast models on the same schedules."""
+    out = {"verdict": None, "mesh_study": {"levels": {}}, "runs": {}, "fast_models": {}}
+    if "paper_medium" in results:
+        r = results["paper_medium"]
+        first = first_cycles(r, 1)
+        out["verdict"] = {**summary(r), "wall_s": _wall(r), "cells": _cells(r), "mesh": "medium",
+                          "cycles": r.case.simulation.cycles, "settle_cycles": r.case.simulation.settle_cycles,
+                          "transition_time_s": r.case.motion.camber_transition_time,
+                          "first_measured_cycle_gain": first.thrust_gain}
+    levels = {"coarse": results.get("paper_coarse"), "fine": results.get("paper_fine"),
+              "medium": first_cycles(results["paper_medium"], 1) if "paper_medium" in results else None}
+    study = out["mesh_study"]
     for level in LEVELS:
-        if f"paper_{level}" in results:
-            r = results[f"paper_{level}"]
-            out["levels"][level] = {**summary(r), "wall_s": _wall(r),
-                                    "cells": r.histories["symmetric"].extra["cfd"][0]["cells"]}
-    if len(out["levels"]) == 3:
-        cells = {k: v["cells"] for k, v in out["levels"].items()}
-        out["richardson_thrust_gain"] = richardson({k: out["levels"][k]["thrust_gain"] for k in LEVELS}, cells)
-        for foil in ("symmetric", "morphing"):
-            out[f"richardson_{foil}_thrust"] = richardson(
-                {k: out["levels"][k][foil]["mean_thrust_n"] for k in LEVELS}, cells)
-    for name in ("paper_medium_co1", "paper_medium_transition_1s"):
+        if levels[level] is not None:
+            study["levels"][level] = {**summary(levels[level]), "cells": _cells(levels[level])}
+    if len(study["levels"]) == 3:
+        cells = {k: v["cells"] for k, v in study["levels"].items()}
+        study["richardson_thrust_gain"] = richardson({k: study["levels"][k]["thrust_gain"] for k in LEVELS}, cells)
+        for foil in FOILS:
+            study[f"richardson_{foil}_thrust"] = richardson(
+                {k: study["levels"][k][foil]["mean_thrust_n"] for k in LEVELS}, cells)
+    if {"coarse", "medium"} <= set(study["levels"]):
+        c, m = study["levels"]["coarse"], study["levels"]["medium"]
+        study["coarse_vs_medium"] = {"thrust_gain": c["thrust_gain"] / m["thrust_gain"] - 1,
+                                     **{f"{foil}_thrust_coefficient": c[foil]["thrust_coefficient"]
+                                        / m[foil]["thrust_coefficient"] - 1 for foil in FOILS}}
+    for name in ("paper_coarse_co1", "paper_coarse_transition_1s"):
         if name in results:
             out["runs"][name] = {**summary(results[name]), "wall_s": _wall(results[name])}
-    out["fast_models"] = {}
     for transition in (0.5, 1.0):
-        for model in models.fast_models():
+        for model in models.fast_models(two_dimensional=True):
             r = run_case(paper(transition=transition), model)
             out["fast_models"][f"{model}@{transition:g}s"] = {**summary(r), "model": model, "transition_s": transition}
     _save("cfd_verdict.json", out)
+
+
+def _cells(result) -> int:
+    return result.histories["symmetric"].extra["cfd"][0]["cells"]
 
 
 def write_reference(results: dict):
@@ -252,5 +304,5 @@ if __name__ == "__main__":
     elif command == "write":
         write()
     else:
-        for name, case in plan().items():
-            print(f"{name:32s} {'finished' if finished(case) else '-'}")
+        for name, (case, foils) in plan().items():
+            print(f"{name:32s} {'finished' if finished(case, foils) else '-'}")

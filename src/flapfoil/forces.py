@@ -52,9 +52,3 @@ def actuator_power(vertical, moment, h_dot, theta_dot):
     """(P_heave, P_pitch) delivered by the actuators to the water."""
     return -vertical * h_dot, -moment * theta_dot
 
-
-def unproject(thrust, vertical, angle):
-    """(lift, drag) referred to the flow at `angle` from (thrust, vertical): the inverse of
-    `project`, F = (-T, F_v) on e_L = (-sin, -cos), e_D = (cos, -sin)."""
-    s, c = np.sin(angle), np.cos(angle)
-    return thrust * s - vertical * c, -thrust * c - vertical * s

@@ -23,17 +23,20 @@ def validate(out: Optional[Path] = typer.Option(None, "--out", help="folder for 
     """Write a validation report (Markdown + figures) comparing every model with theory and experiments;
     with dynamic-stall, also its measured-loop section (rms errors, dynamic_stall_loops.png)."""
     from .. import validation as v
+    from ..models import fast_models
 
-    names = v.model_names() if models is None else [m.strip() for m in models.split(",") if m.strip()]
-    unknown = [m for m in names if m not in v.model_names()]
+    if against not in (None, "cfd"):
+        raise InputError(f"--against: {against!r} unknown; allowed: cfd")
+    # against the 2D CFD: the 2D fast models only
+    allowed = v.model_names() if against is None else fast_models(two_dimensional=True)
+    names = allowed if models is None else [m.strip() for m in models.split(",") if m.strip()]
+    unknown = [m for m in names if m not in allowed]
     if unknown or not names:
         raise InputError(f"--models: unknown model(s) {', '.join(unknown) or '(none given)'}; "
-                         f"allowed: {', '.join(v.model_names())}")
+                         f"allowed: {', '.join(allowed)}")
     if not 8 <= steps <= 4096:
         raise InputError(f"--steps: {steps} out of range; allowed 8..4096")
     if against is not None:
-        if against != "cfd":
-            raise InputError(f"--against: {against!r} unknown; allowed: cfd")
         return against_cfd(names, out)
     if out is None:
         raise InputError("--out: a folder for the report is needed (or give --against cfd)")

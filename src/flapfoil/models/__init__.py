@@ -53,14 +53,16 @@ def module_of(name: str):
 def trait(name: str, attribute: str, default):
     """A model module's declared trait: FINITE_CAMBER_RATE (default False: it can follow an
     instantaneous camber switch), REFERENCE (default False: a slow reference solver, minutes
-    per run)."""
+    per run), THREE_DIMENSIONAL (default False: a 2D section model)."""
     return getattr(module_of(name), attribute, default)
 
 
-def fast_models() -> list[str]:
+def fast_models(two_dimensional: bool = False) -> list[str]:
     """The registered models cheap enough for validation grids and the shared model tests
-    (all but the REFERENCE solvers, which are checked against them instead)."""
-    return [name for name in MODELS if not trait(name, "REFERENCE", False)]
+    (all but the REFERENCE solvers, which are checked against them instead); only the 2D
+    ones (not THREE_DIMENSIONAL) when `two_dimensional`, to compare with the 2D CFD."""
+    return [name for name in MODELS if not trait(name, "REFERENCE", False)
+            and not (two_dimensional and trait(name, "THREE_DIMENSIONAL", False))]
 
 
 def options_table(name: str) -> str | None:

@@ -18,6 +18,8 @@ POLAR_FREE = ""
 FINITE_CAMBER_RATE = True
 #: Minutes per run: a referee for the fast models, not one of them.
 REFERENCE = True
+#: Its loads include the added mass (flapfoil.span).
+ADDED_MASS_IN_LOADS = True
 
 
 def needs_polars(options) -> bool:
@@ -51,7 +53,7 @@ def simulate(setup, motion, polars=None, progress=None):
 
 def history(setup, motion, runs):
     """The History of CFD loads `runs` (one `cfd.results.Forces` per case of `motion`)."""
-    from ..forces import actuator_power, unproject
+    from ..forces import actuator_power, lift_drag
     from ..history import History
 
     shape = np.shape(motion.t)
@@ -60,7 +62,7 @@ def history(setup, motion, runs):
     thrust, vertical, moment = -fx, fy, -moment_z
     U, h_dot, gamma = motion.speed, motion.h_dot, motion.gamma
     qcs = 0.5 * setup.density * (U**2 + h_dot**2) * setup.chord * setup.span
-    lift, drag = unproject(thrust, vertical, gamma)
+    lift, drag = lift_drag(thrust, vertical, gamma)
     # moment about the quarter chord: r = (1/4 - x_p) c along the chord, turned nose-up by theta
     arm = (0.25 - setup.pivot) * setup.chord
     rx, ry = arm * np.cos(motion.theta), -arm * np.sin(motion.theta)
