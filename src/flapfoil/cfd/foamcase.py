@@ -59,8 +59,11 @@ wallDist { method meshWave; }""")
 
 
 def fv_solution(morphing: bool) -> str:
+    # pcorr (the flux made conservative after the mesh moves) starts from zero every step; three
+    # decades suffice, since the final pressure corrector enforces continuity to 1e-6 anyway
+    # (1e-5 took 70-230 GAMG sweeps a step, a third of the step's cost)
     mesh = ('"cellDisplacement.*" { solver GAMG; smoother GaussSeidel; tolerance 1e-7; relTol 0; }\n'
-            '  "pcorr.*" { solver GAMG; smoother GaussSeidel; tolerance 1e-5; relTol 0; }'
+            '  "pcorr.*" { solver GAMG; smoother GaussSeidel; tolerance 1e-3; relTol 0; }'
             if morphing else "")
     return _dict("dictionary", "fvSolution", f"""
 solvers

@@ -2,7 +2,7 @@
 foils), stored in data/cfd_reference.csv, and the fast models' errors against it.
 
 Made (and extended, resuming: finished points are skipped, each run is cached) by
-    python docs/cfd_runs.py reference
+    python docs/cfd_runs.py run && python docs/cfd_runs.py write
 Every point is the paper's case (NACA 0012 / 6412, h0/c = 0.75, Psi = 90 deg, pivot c/3,
 Re = 1e4) at a Strouhal number and an alpha_max of the grid, or the paper's own point
 (St 0.3, theta0 = 10 deg), with the camber switches ramped over motion.camber_transition_time
