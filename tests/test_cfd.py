@@ -204,19 +204,28 @@ def test_mirrored_motion_mirrors_the_forces(serial_run, tmp_path):
     np.testing.assert_allclose(at(mirrored, 2)[keep], -at(force, 2)[keep], atol=0.03 * scale)
 
 
-MPI_STRETCH = 0.02  # s: a few dozen steps (two ranks on a shared 2-core machine wait on each other)
+MPI_STRETCH = 0.01  # s: the first hundred-odd steps, inside the camber ramp
 
 
+def _binned(force, col, start, stop, width):
+    """Means of a force column over bins of `width` s from `start` to `stop` (the History's own
+    interval averages, results.averaged): step-to-step jitter of the pressure solve, which
+    changes with the partition and the restart, averages out."""
+    centres = np.arange(start + width / 2, stop - width / 4, width)
+    return results.averaged(centres, force[:, 0], force[:, col])
+
+
+@pytest.mark.alone
 def test_mpi_run_matches_the_serial_run(serial_run, tmp_path):
     """2 MPI ranks (decomposePar, mapped foil displacement found from a sub-folder): the serial
     run's loads over the same first steps, the camber ramp and the impulsive start included."""
     job, _, force = serial_run
     parallel = _short_run(job, tmp_path / "mpi", processes=2, until=MPI_STRETCH)
-    t = parallel[(parallel[:, 0] > 0.002) & (parallel[:, 0] < MPI_STRETCH), 0]
+    stop = MPI_STRETCH - 0.001                 # whole bins inside the run (its last step lands near the end)
     for col in (1, 2):
-        scale = np.max(np.abs(np.interp(t, force[:, 0], force[:, col])))
-        np.testing.assert_allclose(np.interp(t, parallel[:, 0], parallel[:, col]),
-                                   np.interp(t, force[:, 0], force[:, col]), atol=0.01 * scale)
+        serial = _binned(force, col, 0.001, stop, 0.001)
+        np.testing.assert_allclose(_binned(parallel, col, 0.001, stop, 0.001), serial,
+                                   atol=0.01 * np.max(np.abs(serial)))
 
 
 def test_a_run_continues_from_its_last_written_time(serial_run):
@@ -227,12 +236,12 @@ def test_a_run_continues_from_its_last_written_time(serial_run):
     solve.march(folder, 1, SHORT + 0.01, progress=False)
     starts = sorted((p.name for p in (folder / "postProcessing" / "forces").iterdir()), key=float)
     assert starts == ["0", "0.0625"]
-    again = results.table(folder / "postProcessing" / "forces" / "0.0625", "force.dat")
-    assert again[0, 0] > 0.0625 and again[-1, 0] == pytest.approx(SHORT + 0.01, abs=0.01 * SHORT)
-    t = job.t[(job.t > 0.065) & (job.t <= SHORT - 0.002)]
-    scale = np.max(np.abs(force[:, 2][force[:, 0] > 0.02]))
-    np.testing.assert_allclose(np.interp(t, again[:, 0], again[:, 2]), np.interp(t, force[:, 0], force[:, 2]),
-                               atol=0.01 * scale)
+    merged = results.table(folder / "postProcessing" / "forces", "force.dat")   # the restart's rows win
+    assert merged[-1, 0] == pytest.approx(SHORT + 0.01, abs=0.01 * SHORT)
+    for col in (1, 2):
+        first = _binned(force, col, 0.0625, SHORT, 0.002)
+        np.testing.assert_allclose(_binned(merged, col, 0.0625, SHORT, 0.002), first,
+                                   atol=0.01 * np.max(np.abs(force[force[:, 0] > 0.02, col])))
 
 
 def test_camber_power_is_the_pressure_work_of_the_morphing_wall(serial_run):

@@ -164,6 +164,8 @@ def write(job: Job, case: Path) -> dict:
     """Write the complete OpenFOAM case (mesh included) into `case`; returns the mesh check."""
     case.mkdir(parents=True, exist_ok=True)
     for name, text in files(job).items():
+        if name == "system/fvSolution" and job.options.processes > 1:
+            text = foamcase.for_ranks(text)
         path = case / name
         path.parent.mkdir(parents=True, exist_ok=True)
         path.write_text(text)

@@ -6,6 +6,7 @@ instant. An interrupted run keeps its case there and resumes from the last writt
 
 from __future__ import annotations
 
+import fcntl
 import json
 import re
 import shutil
@@ -33,9 +34,17 @@ def cache_root() -> Path:
 
 
 def run(job: jobs.Job, progress: bool | None = None) -> results.Forces:
-    """The forces of `job` on its time grid (cached)."""
+    """The forces of `job` on its time grid (cached; a second process asking for the same job
+    waits for the first one's result instead of running the same case beside it)."""
     openfoam.require("gmshToFoam", "checkMesh", "pimpleFoam")
     case = cache_root() / jobs.key(job)
+    case.parent.mkdir(parents=True, exist_ok=True)
+    with open(case.with_suffix(".lock"), "a") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        return _run_locked(job, case, progress)
+
+
+def _run_locked(job: jobs.Job, case: Path, progress: bool | None) -> results.Forces:
     done = case / RESULT
     if done.exists():
         return results.Forces.load(done)
@@ -78,6 +87,8 @@ def march(case: Path, processes: int, until: float, progress: bool | None = None
                               f"cfd.processes = {decomposed}")
         if not decomposed:
             (case / "system" / "decomposeParDict").write_text(foamcase.decompose_dict(processes))
+            solution = case / "system" / "fvSolution"
+            solution.write_text(foamcase.for_ranks(solution.read_text()))
             openfoam.run(["decomposePar", "-force"], case, "decomposePar")
     cmd = openfoam.mpi_prefix(processes) + ["pimpleFoam"] + (["-parallel"] if processes > 1 else [])
     # in parallel the mapped foil displacement is looked up relative to the working folder
