@@ -172,9 +172,13 @@ def finished(case, foils=FOILS) -> bool:
 
 
 def run(names):
-    for name, (case, foils) in plan().items():
-        if names and name not in names:
-            continue
+    """The named runs in the order given (all of the plan, in its order, when none is named)."""
+    runs = plan()
+    unknown = [n for n in names if n not in runs]
+    if unknown:
+        sys.exit(f"unknown run(s) {', '.join(unknown)}; the plan has: {', '.join(runs)}")
+    for name in names or list(runs):
+        case, foils = runs[name]
         start = time.perf_counter()
         result = run_foils(case, foils)
         gain = f"gain {result.thrust_gain:.3f}, " if len(foils) == 2 else ""
