@@ -1,6 +1,8 @@
-"""CFD cost: cells, solver steps and wall time per cycle at each mesh level (from the cached runs
-of docs/cfd_runs.py), and the MPI speed-up from 1 to 2 ranks measured now on the same stretch
-of the paper's case (medium mesh, both runs in this process, so the ratio holds on a busy machine).
+"""CFD cost: cells, solver steps and CPU time per cycle at each mesh level (from the kept cases
+of docs/cfd_runs.py's paper's-case runs: the verdict's cost is the medium line), and the MPI
+speed-up from 1 to 2 ranks measured now on the same stretch of the paper's case (medium mesh,
+morphing foil). Run the MPI part on an otherwise idle machine: ranks that share cores with other
+busy processes wait for a scheduler slice at every reduction.
 
     python benchmarks/bench_cfd.py [--stretch 0.25]
 """
@@ -8,6 +10,8 @@ of the paper's case (medium mesh, both runs in this process, so the ratio holds 
 from __future__ import annotations
 
 import argparse
+import json
+import re
 import shutil
 import sys
 import tempfile
@@ -20,24 +24,38 @@ from cfd_runs import LEVELS, finished, paper, plan  # noqa: E402
 
 from flapfoil.case import derive, setup_of  # noqa: E402
 from flapfoil.cfd import job as jobs  # noqa: E402
-from flapfoil.cfd import solve  # noqa: E402
+from flapfoil.cfd import results, solve  # noqa: E402
 from flapfoil.models import cfd  # noqa: E402
-from flapfoil.runner import case_for_model, motion_for, run_case  # noqa: E402
+from flapfoil.runner import FOILS, case_for_model, motion_for  # noqa: E402
+
+
+def _cpu_per_step(log: Path) -> float:
+    """CPU seconds per solver step in the last sitting of a run (its pimpleFoam log): a
+    resumed run's own wall clock covers only that sitting, and the machine is shared."""
+    times = [float(m) for m in re.findall(r"^ExecutionTime = ([0-9.eE+-]+) s", log.read_text(), re.M)]
+    return (times[-1] - times[0]) / max(len(times) - 1, 1)
 
 
 def per_level():
-    print("level   cells   steps/cycle   wall s/cycle (serial, both foils: sum)")
+    """Cost of the paper's-case runs of the plan at each mesh level (kept cases' logs)."""
+    print("level   foil       cells  cycles  steps/cycle  CPU s/step  CPU min/cycle  CPU min (run)")
     runs = plan()
     for level in LEVELS:
         case, _ = runs[f"paper_{level}"]
         if not finished(case):
             print(f"{level:7s} (not run yet: python docs/cfd_runs.py run paper_{level})")
             continue
-        result = run_case(case)
-        cycles = case.simulation.cycles + case.simulation.settle_cycles
-        runs = [h.extra["cfd"][0] for h in result.histories.values()]
-        print(f"{level:7s} {runs[0]['cells']:6d}   {sum(r['steps'] for r in runs) / 2 / cycles:11.0f}   "
-              f"{sum(r['wall_s'] for r in runs) / cycles:12.0f}")
+        c = case_for_model(case, "cfd")
+        d, setup = derive(c), setup_of(c, c.table("cfd"))
+        cycles = c.simulation.cycles + c.simulation.settle_cycles
+        for foil in FOILS:
+            job = cfd.jobs(setup, motion_for(c, foil, d))[0]
+            folder = solve.cache_root() / jobs.key(job)
+            steps = results.Forces.load(folder / solve.RESULT).steps
+            per_step = _cpu_per_step(folder / "log.pimpleFoam")
+            print(f"{level:7s} {foil:9s} {json.loads((folder / solve.MESH_REPORT).read_text())['cells']:6d}  "
+                  f"{cycles:6d}  {steps / cycles:11.0f}  {per_step:10.3f}  {steps / cycles * per_step / 60:13.1f}  "
+                  f"{steps * per_step / 60:13.1f}")
 
 
 def mpi_speedup(stretch: float):

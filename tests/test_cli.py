@@ -61,7 +61,7 @@ def test_case_file_subset_and_model_override(tmp_path, capsys, monkeypatch):
     ("[flow]\nspeed = nan\n", "flow.speed"),
     ("[flow]\nspeed = inf\n", "flow.speed"),
     ("[flow]\nbogus = 1\n", "flow.bogus"),
-    ("[simulation]\nmodel = \"cfd\"\n", "simulation.model"),
+    ("[simulation]\nmodel = \"lattice-boltzmann\"\n", "simulation.model"),
     ("[simulation]\npolars = \"nosuchfile.csv\"\n", "simulation.polars"),
     ("not = [toml", "not valid TOML"),
 ])

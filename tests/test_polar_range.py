@@ -62,10 +62,11 @@ def test_below_every_source_only_polar_free_models_run():
 def test_needs_polars_is_the_registry_s_decision():
     case = case_from_dict({})
     needs = {name: models.needs_polars(name, model_options(case, name)) for name in models.MODELS}
-    assert all(needs.values())   # defaults: every model reads the polar (drag, friction)
+    # defaults: every model reads the polar (drag, friction) but the CFD, which never does
+    assert {name for name, needed in needs.items() if not needed} == {"cfd"}
     assert not models.needs_polars("theodorsen", case_from_dict({"theodorsen": {"viscous_drag": False}}).table("theodorsen"))
     assert not models.needs_polars("panel", case_from_dict({"panel": {"viscous_correction": False}}).table("panel"))
-    assert {h.split(" with ")[0] for h in models.polar_free()} == {"theodorsen", "panel"}
+    assert {h.split(" with ")[0] for h in models.polar_free()} == {"theodorsen", "panel", "cfd"}
 
 
 def test_polar_command_outside_range(capsys, monkeypatch):

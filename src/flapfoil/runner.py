@@ -142,10 +142,11 @@ def run_case(case: Case, model: str | None = None) -> RunResult:
 
 
 def foil_metrics(case: Case, foil: str, history: History, derived: Derived) -> dict[str, float]:
-    """Cycle metrics of one foil; an energy-extracting foil (mean power < 0) adds
-    `extraction_efficiency` and `swept_height_m` (metrics.extraction)."""
+    """Cycle metrics of one foil; an energy-extracting foil (mean power < 0 beyond the round-off
+    of a zero-mean power, 1e-9 of its mean magnitude) adds `extraction_efficiency` and
+    `swept_height_m` (metrics.extraction)."""
     out = metrics.as_floats(metrics.cycle_metrics(history, case.flow.density, case.foil.chord, case.foil.span))
-    if out["mean_power_w"] < 0:
+    if out["mean_power_w"] < -1e-9 * float(np.mean(np.abs(history.power[..., history.measured]))):
         motion = motion_for(case, foil, derived)
         out.update(metrics.as_floats(metrics.extraction(history, motion, case.flow.density, case.foil.chord,
                                                         case.foil.span, case.foil.pivot)))
