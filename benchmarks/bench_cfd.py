@@ -30,10 +30,12 @@ from flapfoil.runner import FOILS, case_for_model, motion_for  # noqa: E402
 
 
 def _cpu_per_step(log: Path) -> float:
-    """CPU seconds per solver step in the last sitting of a run (its pimpleFoam log): a
-    resumed run's own wall clock covers only that sitting, and the machine is shared."""
+    """CPU seconds per solver step over every sitting of a run (its pimpleFoam log, appended
+    at each restart; each sitting's ExecutionTime starts again from zero). CPU, not wall: the
+    machine is shared, and an interrupted sitting's own clock covers only part of the run."""
     times = [float(m) for m in re.findall(r"^ExecutionTime = ([0-9.eE+-]+) s", log.read_text(), re.M)]
-    return (times[-1] - times[0]) / max(len(times) - 1, 1)
+    total = sum(a for a, b in zip(times, times[1:] + [0.0]) if b < a)   # the last value of each sitting
+    return total / len(times)
 
 
 def per_level():

@@ -65,31 +65,33 @@ def verdict_histories():
 
 
 def mesh_convergence():
-    data = json.loads((DATA / "cfd_verdict.json").read_text())
-    levels = [k for k in LEVELS if k in data["levels"]]
+    """Thrust of both foils and the gain against the cell size (1 + 1 cycles at every level)."""
+    study = json.loads((DATA / "cfd_verdict.json").read_text())["mesh_study"]
+    levels = [k for k in LEVELS if k in study["levels"]]
     if len(levels) < 2:
         return
-    h = np.array([data["levels"][k]["cells"] ** -0.5 for k in levels])
+    h = np.array([study["levels"][k]["cells"] ** -0.5 for k in levels])
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))
     for foil, style in (("symmetric", "o-"), ("morphing", "s-")):
-        axes[0].plot(h, [1e3 * data["levels"][k][foil]["mean_thrust_n"] for k in levels], style, label=foil)
-        rich = data.get(f"richardson_{foil}_thrust", {})
+        axes[0].plot(h, [1e3 * study["levels"][k][foil]["mean_thrust_n"] for k in levels], style, label=foil)
+        rich = study.get(f"richardson_{foil}_thrust", {})
         if rich.get("monotonic"):
             axes[0].plot([0], [1e3 * rich["extrapolated"]], "k*", ms=10)
-    axes[0].set_xlabel("N_cells^-1/2")
     axes[0].set_ylabel("mean thrust [mN]")
     axes[0].legend()
-    axes[1].plot(h, [data["levels"][k]["thrust_gain"] for k in levels], "o-")
-    rich = data.get("richardson_thrust_gain", {})
+    axes[1].plot(h, [study["levels"][k]["thrust_gain"] for k in levels], "o-")
+    rich = study.get("richardson_thrust_gain", {})
     if rich.get("monotonic"):
         axes[1].plot([0], [rich["extrapolated"]], "k*", ms=10, label="Richardson")
         axes[1].legend()
-    axes[1].set_xlabel("N_cells^-1/2")
     axes[1].set_ylabel("thrust gain")
     for ax in axes:
+        ax.set_xlabel("N_cells^-1/2")
         ax.set_xlim(left=0)
         ax.grid(alpha=0.3)
-    fig.suptitle("Mesh convergence, paper's case (coarse, medium, fine)", fontsize=10)
+        for k, x in zip(levels, h):
+            ax.annotate(k, (x, ax.get_ylim()[0]), fontsize=7, ha="center", va="bottom")
+    fig.suptitle("Mesh convergence, paper's case (1 settling + 1 measured cycle at every level)", fontsize=10)
     fig.tight_layout()
     fig.savefig(FIGURES / "cfd_mesh_convergence.png", dpi=110)
     plt.close(fig)
@@ -140,7 +142,7 @@ def kinsey_dumas():
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
     data = json.loads((DATA / "cfd_validation.json").read_text())["kinsey_dumas"]["I"]
-    ax.set_title(f"Kinsey & Dumas case I (Re 1100, f* 0.14, theta0 76.33 deg): "
+    ax.set_title(f"Kinsey & Dumas case I (Re 1100, f* 0.14, theta0 76.33 deg; coarse mesh, far field 40 c): "
                  f"eta = {100 * data['efficiency']:.1f} % (paper 33.7 %)", fontsize=9)
     fig.tight_layout()
     fig.savefig(FIGURES / "cfd_kinsey_dumas.png", dpi=110)

@@ -136,7 +136,8 @@ def plan() -> dict:
     runs.update({f"heave_k{k:g}": (heave_case(k), SYMMETRIC) for k in HEAVE_K})
     runs.update({"kinsey_dumas_I": (kinsey_dumas_case("I"), SYMMETRIC)})
     runs.update({"paper_fine": (paper("fine", cycles=1), FOILS),
-                 "paper_coarse_co1": (paper("coarse", courant=1.0, cycles=1), FOILS)})
+                 "paper_coarse_co1": (paper("coarse", courant=1.0, cycles=1), SYMMETRIC),
+                 "paper_coarse_co1_morphing": (paper("coarse", courant=1.0, cycles=1), ("morphing",))})
     return runs
 
 
@@ -192,10 +193,6 @@ def write():
     write_validation(results)
 
 
-def _wall(result) -> float:
-    return float(sum(h.extra["cfd"][0]["wall_s"] for h in result.histories.values()))
-
-
 def write_verdict(results: dict):
     """cfd_verdict.json: the medium run (1 + 2 cycles), the mesh study (1 + 1 cycles at every
     level, Richardson where monotonic), the time step and camber transition studies (coarse)
@@ -204,7 +201,7 @@ def write_verdict(results: dict):
     if "paper_medium" in results:
         r = results["paper_medium"]
         first = first_cycles(r, 1)
-        out["verdict"] = {**summary(r), "wall_s": _wall(r), "cells": _cells(r), "mesh": "medium",
+        out["verdict"] = {**summary(r), "cells": _cells(r), "mesh": "medium",
                           "cycles": r.case.simulation.cycles, "settle_cycles": r.case.simulation.settle_cycles,
                           "transition_time_s": r.case.motion.camber_transition_time,
                           "first_measured_cycle_gain": first.thrust_gain}
@@ -225,9 +222,16 @@ def write_verdict(results: dict):
         study["coarse_vs_medium"] = {"thrust_gain": c["thrust_gain"] / m["thrust_gain"] - 1,
                                      **{f"{foil}_thrust_coefficient": c[foil]["thrust_coefficient"]
                                         / m[foil]["thrust_coefficient"] - 1 for foil in FOILS}}
-    for name in ("paper_coarse_co1", "paper_coarse_transition_1s"):
-        if name in results:
-            out["runs"][name] = {**summary(results[name]), "wall_s": _wall(results[name])}
+    if "paper_coarse_transition_1s" in results:
+        out["runs"]["paper_coarse_transition_1s"] = summary(results["paper_coarse_transition_1s"])
+    if "paper_coarse_co1" in results:   # the time step halved: the symmetric foil (and the morphing one when run)
+        r = results["paper_coarse_co1"]
+        co1 = dict(r.histories)
+        if "paper_coarse_co1_morphing" in results:
+            co1.update(results["paper_coarse_co1_morphing"].histories)
+        out["runs"]["paper_coarse_co1"] = {foil: {k: foil_metrics(r.case, foil, h, r.derived)[k]
+                                                  for k in ("mean_thrust_n", "thrust_coefficient", "efficiency")}
+                                           for foil, h in co1.items()}
     for transition in (0.5, 1.0):
         for model in models.fast_models(two_dimensional=True):
             r = run_case(paper(transition=transition), model)
