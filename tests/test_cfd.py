@@ -87,6 +87,14 @@ def test_missing_openfoam_is_exit_2_with_the_install_line(tmp_path):
     assert code == 2 and openfoam.INSTALL in err
 
 
+def test_missing_gmsh_is_exit_2_with_the_install_line(tmp_path):
+    """A gmsh that cannot load (not installed, or its system libraries missing)."""
+    (tmp_path / "gmsh.py").write_text("raise OSError('libGLU.so.1: cannot open shared object file')\n")
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(tmp_path), os.environ.get("PYTHONPATH", "")])}
+    code, _, err = run_subprocess(["run", "--model", "cfd", "--json"], env=env)
+    assert code == 2 and mesh.GMSH_INSTALL in err and err.strip().count("\n") == 0
+
+
 def test_motion_table_is_relative_to_the_first_pose():
     t = np.array([0.0, 0.1, 0.2])
     rows = re.findall(r"\(([-\d.e]+) \(\(0 ([-\d.e]+) 0\) \(0 0 ([-\d.e]+)\)\)\)",

@@ -155,9 +155,7 @@ def key(job: Job) -> str:
 
 
 def _gmsh_version() -> str:
-    import gmsh
-
-    return gmsh.__version__
+    return mesh.gmsh_module().__version__
 
 
 def write(job: Job, case: Path) -> dict:

@@ -14,7 +14,20 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..errors import InputError
 from .geometry import Surface, surface, to_body
+
+GMSH_INSTALL = ("pip install 'flapfoil[cfd]' (the gmsh wheel needs the system libraries "
+                "libglu1-mesa libxcursor1 libxft2 libxinerama1)")
+
+
+def gmsh_module():
+    """The gmsh Python API; InputError (exit 2) with the install line when it cannot load."""
+    try:
+        import gmsh
+    except (ImportError, OSError) as err:
+        raise InputError(f"simulation.model: 'cfd' needs gmsh ({err}); install it with: {GMSH_INSTALL}") from None
+    return gmsh
 
 
 @dataclass(frozen=True)
@@ -72,7 +85,7 @@ def write_msh(path, family, delta: float, chord: float, pivot: float, level: Lev
     """Mesh the foil of `family` at camber command `delta` into a gmsh 2.2 file, the whole mesh
     placed at `pose` = (heave h, pitch theta) about the pivot; returns the labelled surface
     (its nodes are the mesh's wall nodes, in the same order)."""
-    import gmsh
+    gmsh = gmsh_module()
 
     surf = foil_surface(family, level)
     xy = to_body(surf.points(family, delta), chord, pivot)
@@ -122,7 +135,7 @@ def _mesh_2d(plane, foil_lines, arcs):
     """(node coordinates, faces (node-index tuples), wall edges by patch) of the meshed plane,
     numbered canonically (nodes by position, faces and edges by their nodes): gmsh's own
     numbering changes from run to run, and the solver's iterations follow it."""
-    import gmsh
+    gmsh = gmsh_module()
 
     tags, coords, _ = gmsh.model.mesh.getNodes()
     xy_all = np.zeros((int(tags.max()) + 1, 2))
