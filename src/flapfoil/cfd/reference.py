@@ -95,9 +95,13 @@ def compare(rows: list[dict], model_names: list[str], progress=None) -> list[dic
     return out
 
 
+KEYS = ("thrust_coefficient", "efficiency", "thrust_gain")
+
+
 def errors(entries: list[dict]) -> dict[str, dict[str, float]]:
     """Per model, over the reference points: rms errors in C_T and efficiency (both foils) and
-    in the thrust gain, absolute, next to the CFD's own rms values for scale."""
+    in the thrust gain, absolute, next to the CFD's own rms values for scale, and the mean
+    ratio model / CFD of each (its bias: below 1, the model under-predicts)."""
     by_model: dict[str, list[dict]] = {}
     for e in entries:
         by_model.setdefault(e["model"], []).append(e)
@@ -105,11 +109,13 @@ def errors(entries: list[dict]) -> dict[str, dict[str, float]]:
     table = {}
     for name, es in by_model.items():
         row = {}
-        for key, per_foil in (("thrust_coefficient", True), ("efficiency", True), ("thrust_gain", False)):
+        for key in KEYS:
+            per_foil = key != "thrust_gain"
             pairs = ([(e[f"{f}_{key}"], e[f"cfd_{f}_{key}"]) for e in es for f in FOILS] if per_foil
                      else [(e[key], e[f"cfd_{key}"]) for e in es])
             row[f"{key}_rms_error"] = rms([a - b for a, b in pairs])
             row[f"{key}_cfd_rms"] = rms([b for _, b in pairs])
+            row[f"{key}_mean_ratio"] = sum(a / b for a, b in pairs) / len(pairs)
         table[name] = row
     return table
 
@@ -119,12 +125,13 @@ def report(rows: list[dict], entries: list[dict], table: dict) -> str:
     lines = ["# Fast models against the CFD reference set", "",
              f"{len(rows)} OpenFOAM points (data/cfd_reference.csv), both foils; fast models on NeuralFoil polars",
              "with the same finite-rate camber schedule.", "",
-             "| model | C_T rms error | efficiency rms error | thrust gain rms error |", "|---|---|---|---|"]
+             "| model | C_T rms error (model / cfd) | efficiency rms error (model / cfd) | "
+             "thrust gain rms error (model / cfd) |", "|---|---|---|---|"]
     first = next(iter(table.values()))
     lines.append(f"| (CFD rms value) | {first['thrust_coefficient_cfd_rms']:.3f} | {first['efficiency_cfd_rms']:.3f} "
                  f"| {first['thrust_gain_cfd_rms']:.3f} |")
-    lines += [f"| {n} | {e['thrust_coefficient_rms_error']:.3f} | {e['efficiency_rms_error']:.3f} | "
-              f"{e['thrust_gain_rms_error']:.3f} |" for n, e in table.items()]
+    lines += ["| " + " | ".join([n] + [f"{e[k + '_rms_error']:.3f} ({e[k + '_mean_ratio']:.2f})" for k in KEYS]) + " |"
+              for n, e in table.items()]
     lines += ["", "| point | model | C_T sym (cfd) | C_T morph (cfd) | eta sym (cfd) | eta morph (cfd) | gain (cfd) |",
               "|---|---|---|---|---|---|---|"]
     for e in entries:

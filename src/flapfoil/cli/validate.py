@@ -82,15 +82,14 @@ def against_cfd(names: list[str], out: Path | None):
         task = bar.add_task("fast models vs cfd", total=len(rows) * len(names))
         entries = reference.compare(rows, names, progress=lambda: bar.advance(task))
     errors = reference.errors(entries)
-    table = Table(title=f"fast models against the CFD reference set ({len(rows)} points, both foils)")
-    for column in ("model", "C_T rms error", "efficiency rms error", "thrust gain rms error"):
-        table.add_column(column, justify="left" if column == "model" else "right")
+    table = Table(title=f"fast models against the CFD reference set ({len(rows)} points, both foils); "
+                        "rms error (mean model / cfd)")
+    for column in ("model", "C_T", "efficiency", "thrust gain"):
+        table.add_column(column, justify="left" if column == "model" else "right", no_wrap=column == "model")
     first = next(iter(errors.values()))
-    table.add_row("(CFD rms value)", f"{first['thrust_coefficient_cfd_rms']:.3f}",
-                  f"{first['efficiency_cfd_rms']:.3f}", f"{first['thrust_gain_cfd_rms']:.3f}")
+    table.add_row("(CFD rms value)", *(f"{first[k + '_cfd_rms']:.3f}" for k in reference.KEYS))
     for name, e in errors.items():
-        table.add_row(name, f"{e['thrust_coefficient_rms_error']:.3f}", f"{e['efficiency_rms_error']:.3f}",
-                      f"{e['thrust_gain_rms_error']:.3f}")
+        table.add_row(name, *(f"{e[k + '_rms_error']:.3f} ({e[k + '_mean_ratio']:.2f})" for k in reference.KEYS))
     Console().print(table)
     if out is not None:
         folder = out_dir(out)
