@@ -224,6 +224,7 @@ def _binned(force, col, start, stop, width):
 
 
 @pytest.mark.alone
+@pytest.mark.xdist_group("cfd-long")   # on the worker of the longest CFD test, so it never waits for it
 def test_mpi_run_matches_the_serial_run(serial_run, tmp_path):
     """2 MPI ranks (decomposePar, mapped foil displacement found from a sub-folder): the serial
     run's loads over the same first steps, the camber ramp and the impulsive start included."""
@@ -281,6 +282,7 @@ TINY = {**QUICK, "motion": {**QUICK["motion"], "frequency_hz": 10.0, "heave_over
         "cfd": {"mesh": "coarse", "domain_chords": 6}}
 
 
+@pytest.mark.xdist_group("cfd-long")
 def test_flapfoil_run_cfd_json_contract_cache_and_cluster_round_trip(tmp_path):
     f = tmp_path / "tiny.toml"
     f.write_text("\n".join(f"[{table}]\n" + "\n".join(f"{k} = {json.dumps(v)}" for k, v in values.items())
