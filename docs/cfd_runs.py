@@ -29,7 +29,7 @@ import numpy as np
 from flapfoil import models
 from flapfoil.case import case_from_dict, derive
 from flapfoil.cfd import reference
-from flapfoil.runner import FOILS, RunResult, case_for_model, foil_metrics, model_polars, run_case, simulate_foil
+from flapfoil.runner import FOILS, RunResult, case_for_model, foil_metrics, run_case
 
 ROOT = Path(__file__).resolve().parent.parent
 DATA = ROOT / "src" / "flapfoil" / "data"
@@ -53,14 +53,8 @@ SYMMETRIC = ("symmetric",)
 
 
 def run_foils(case, foils=FOILS, model="cfd") -> RunResult:
-    """`runner.run_case` restricted to `foils` (a RunResult holding those foils only)."""
-    if tuple(foils) == FOILS:
-        return run_case(case, model)
-    case = case_for_model(case, model)
-    d = derive(case)
-    polars = model_polars(case, model, d)
-    histories = {foil: simulate_foil(case, foil, polars, model, d) for foil in foils}
-    return RunResult(case, d, model, histories, {f: foil_metrics(case, f, h, d) for f, h in histories.items()})
+    """`runner.run_case` of the CFD, restricted to `foils`."""
+    return run_case(case, model, tuple(foils))
 
 
 def summary(result) -> dict:

@@ -131,13 +131,14 @@ def simulate_foil(case: Case, foil: str, polars: Polars | None, model: str, deri
     return simulate(setup_of(case, model_options(case, model)), motion_for(case, foil, derived), polars)
 
 
-def run_case(case: Case, model: str | None = None) -> RunResult:
-    """Both foils of the case through one model; metrics per foil."""
+def run_case(case: Case, model: str | None = None, foils: tuple[str, ...] = FOILS) -> RunResult:
+    """Both foils of the case (or only `foils`, e.g. for a validation case that needs one)
+    through one model; metrics per foil."""
     case = case_for_model(case, model)
     model = case.simulation.model
     d = derive(case)
     polars = model_polars(case, model, d)
-    histories = {foil: simulate_foil(case, foil, polars, model, d) for foil in FOILS}
+    histories = {foil: simulate_foil(case, foil, polars, model, d) for foil in foils}
     return RunResult(case, d, model, histories, {foil: foil_metrics(case, foil, h, d) for foil, h in histories.items()})
 
 
