@@ -82,7 +82,7 @@ relaxationFactors {{ equations {{ ".*" 1; }} }}""")
 def for_ranks(fv_solution_text: str) -> str:
     """fvSolution for an MPI run: GAMG's coarsest level gathered on the master rank
     (`masterCoarsest`), instead of a parallel iterative solve with a global reduction per
-    sweep (half the cost per step on 2 ranks). Results do not depend on it beyond the solver
+    sweep (half the wall time of a short 2-rank run on a loaded machine). Results do not depend on it beyond the solver
     tolerances, so it is applied where the case is decomposed, outside the cache key."""
     if "processorAgglomerator" in fv_solution_text:
         return fv_solution_text
