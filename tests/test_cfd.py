@@ -276,9 +276,11 @@ def test_camber_power_is_the_pressure_work_of_the_morphing_wall(serial_run):
 # --------------------------------------------------------------------------- the whole path
 
 
-#: One whole cycle in about a hundred solver steps: T = 0.1 s, small heave and pitch.
+#: One whole cycle in about 430 solver steps: T = 0.1 s, small heave and pitch, Re = 1000 (the
+#: first cell scales with 1/sqrt(Re): at the default Re = 1e4 the same cycle takes 1,020 steps).
 TINY = {**QUICK, "motion": {**QUICK["motion"], "frequency_hz": 10.0, "heave_over_chord": 0.02,
                              "pitch_amplitude_deg": 3.0, "camber_transition_time": 0.02},
+        "flow": {"viscosity": 1e-5},
         "cfd": {"mesh": "coarse", "domain_chords": 6}}
 
 
