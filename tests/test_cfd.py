@@ -286,6 +286,8 @@ TINY = {**QUICK, "motion": {**QUICK["motion"], "frequency_hz": 10.0, "heave_over
 
 @pytest.mark.xdist_group("cfd-long")
 def test_flapfoil_run_cfd_json_contract_cache_and_cluster_round_trip(tmp_path):
+    """`flapfoil run` runs the two foils at once where the machine has 2 cores (one solver each,
+    models.cfd.concurrent_runs), each cluster Allrun alone: the same numbers either way."""
     f = tmp_path / "tiny.toml"
     f.write_text("\n".join(f"[{table}]\n" + "\n".join(f"{k} = {json.dumps(v)}" for k, v in values.items())
                            for table, values in TINY.items()))
@@ -312,6 +314,38 @@ def test_flapfoil_run_cfd_json_contract_cache_and_cluster_round_trip(tmp_path):
     read = json.loads(out)
     for foil in ("symmetric", "morphing"):
         assert read["foils"][foil]["mean_thrust_n"] == pytest.approx(doc["foils"][foil]["mean_thrust_n"], rel=1e-6)
+
+
+def test_stop_ends_a_running_solver_and_its_case_resumes(tmp_path):
+    """What the runner calls when one of two concurrent foils fails or the user interrupts:
+    the other foil's solver ends within seconds, its case kept for a resume. Stopped before its
+    first write, the case restarts at 0: the new run's forces replace the stopped one's (OpenFOAM
+    writes them beside the old table, as force_0.dat)."""
+    import threading
+    import time
+
+    folder = tmp_path / "stopped"
+    jobs.write(_job(QUICK), folder)
+    outcome = {}
+
+    def march():
+        try:
+            solve.march(folder, 1, 10.0, progress=False)     # far beyond what the test waits for
+        except openfoam.SolverError as err:
+            outcome["error"] = str(err)
+
+    worker = threading.Thread(target=march)
+    worker.start()
+    log = folder / "log.pimpleFoam"
+    deadline = time.monotonic() + 120
+    while not (log.exists() and "Time = " in log.read_text()) and time.monotonic() < deadline:
+        time.sleep(0.2)
+    cfd.stop()
+    worker.join(timeout=20)
+    assert not worker.is_alive() and "failed" in outcome.get("error", ""), outcome
+    assert solve._RUNNING == set()
+    solve.march(folder, 1, 0.002, progress=False)       # the kept case runs on
+    assert results.table(folder / "postProcessing" / "forces", "force.dat")[-1, 0] > 0.0019
 
 
 def test_solver_failure_is_exit_1_with_the_log_and_the_kept_case(tmp_path):

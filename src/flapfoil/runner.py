@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
@@ -131,6 +132,23 @@ def simulate_foil(case: Case, foil: str, polars: Polars | None, model: str, deri
     return simulate(setup_of(case, model_options(case, model)), motion_for(case, foil, derived), polars)
 
 
+def _simulate_foils(case: Case, foils, polars, model: str, derived: Derived) -> dict[str, History]:
+    """The foils one after the other, or at once where the model runs external solvers and the
+    machine has the cores (its `concurrent_runs(options)`; `stop()` ends the others when one fails)."""
+    module = models.module_of(model)
+    concurrent = getattr(module, "concurrent_runs", None)
+    workers = min(len(foils), concurrent(model_options(case, model)) if concurrent else 1)
+    if workers <= 1:
+        return {foil: simulate_foil(case, foil, polars, model, derived) for foil in foils}
+    with ThreadPoolExecutor(workers) as pool:
+        futures = [pool.submit(simulate_foil, case, foil, polars, model, derived) for foil in foils]
+        try:
+            return dict(zip(foils, (f.result() for f in futures)))
+        except BaseException:
+            module.stop()
+            raise
+
+
 def run_case(case: Case, model: str | None = None, foils: tuple[str, ...] = FOILS) -> RunResult:
     """Both foils of the case (or only `foils`, e.g. for a validation case that needs one)
     through one model; metrics per foil."""
@@ -138,7 +156,7 @@ def run_case(case: Case, model: str | None = None, foils: tuple[str, ...] = FOIL
     model = case.simulation.model
     d = derive(case)
     polars = model_polars(case, model, d)
-    histories = {foil: simulate_foil(case, foil, polars, model, d) for foil in foils}
+    histories = _simulate_foils(case, foils, polars, model, d)
     return RunResult(case, d, model, histories, {foil: foil_metrics(case, foil, h, d) for foil, h in histories.items()})
 
 

@@ -10,6 +10,7 @@ single-threaded with fixed options: the same inputs give the same mesh.
 from __future__ import annotations
 
 import re
+import threading
 from dataclasses import dataclass
 
 import numpy as np
@@ -17,6 +18,8 @@ import numpy as np
 from ..errors import InputError
 from .geometry import Surface, surface, to_body
 
+#: gmsh keeps one global model per process: concurrent runs (threads) mesh one at a time.
+_GMSH = threading.Lock()
 GMSH_INSTALL = ("pip install 'flapfoil[cfd]' (the gmsh wheel needs the system libraries "
                 "libglu1-mesa libxcursor1 libxft2 libxinerama1)")
 
@@ -89,6 +92,14 @@ def write_msh(path, family, delta: float, chord: float, pivot: float, level: Lev
 
     surf = foil_surface(family, level)
     xy = to_body(surf.points(family, delta), chord, pivot)
+    with _GMSH:
+        xy2, faces, edges = _mesh_plane(gmsh, xy, surf, chord, level, domain_chords)
+    write_extruded_msh(path, place(xy2, pose), faces, edges)
+    return surf
+
+
+def _mesh_plane(gmsh, xy, surf, chord, level, domain_chords):
+    """gmsh's 2D mesh between the foil polygon `xy` and the far-field circle (_mesh_2d)."""
     gmsh.initialize(interruptible=False)
     gmsh.logger.start()
     try:
@@ -118,9 +129,7 @@ def write_msh(path, family, delta: float, chord: float, pivot: float, level: Lev
     finally:
         gmsh.logger.stop()
         gmsh.finalize()
-    xy2, faces, edges = mesh2d
-    write_extruded_msh(path, place(xy2, pose), faces, edges)
-    return surf
+    return mesh2d
 
 
 def place(xy: np.ndarray, pose) -> np.ndarray:

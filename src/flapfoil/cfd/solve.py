@@ -2,6 +2,8 @@
 
 Results are cached under the user cache directory by `job.key`: the same job again is
 instant. An interrupted run keeps its case there and resumes from the last written time.
+Several runs may go at once (threads of one process, e.g. both foils of a case): they share one
+progress display, and `stop()` ends them all.
 """
 
 from __future__ import annotations
@@ -12,9 +14,10 @@ import re
 import shutil
 import subprocess
 import sys
+import threading
 import time
+from contextlib import contextmanager
 from dataclasses import replace
-from contextlib import nullcontext
 from pathlib import Path
 
 from . import foamcase, openfoam, results
@@ -44,6 +47,16 @@ def run(job: jobs.Job, progress: bool | None = None) -> results.Forces:
         return _run_locked(job, case, progress)
 
 
+def stop():
+    """Terminate every solver this process is running (another run failed, or an interrupt):
+    each one's case stays in the cache and resumes from its last written time."""
+    with _RUNNING_LOCK:
+        running = list(_RUNNING)
+    for proc in running:
+        if proc.poll() is None:
+            proc.terminate()
+
+
 def _run_locked(job: jobs.Job, case: Path, progress: bool | None) -> results.Forces:
     done = case / RESULT
     if done.exists():
@@ -54,7 +67,7 @@ def _run_locked(job: jobs.Job, case: Path, progress: bool | None) -> results.For
         report = jobs.write(job, case)
         (case / MESH_REPORT).write_text(json.dumps(report))
     start = time.perf_counter()
-    forces = replace(solve(case, job.options.processes, job.end_time, progress), wall_s=time.perf_counter() - start,
+    forces = replace(solve(case, job.options.processes, job.end_time, progress, job.family), wall_s=time.perf_counter() - start,
                      cells=json.loads((case / MESH_REPORT).read_text())["cells"])
     forces.save(done)
     if not job.options.keep_case:
@@ -69,17 +82,20 @@ def cached(job: jobs.Job) -> bool:
     return (cache_root() / jobs.key(job) / RESULT).exists()
 
 
-def solve(case: Path, processes: int, end_time: float, progress: bool | None = None) -> results.Forces:
+def solve(case: Path, processes: int, end_time: float, progress: bool | None = None,
+          label: str = "cfd") -> results.Forces:
     """Run a written case to its end time (resuming from its latest written time) and read its forces."""
-    march(case, processes, end_time, progress)
+    march(case, processes, end_time, progress, label)
     return results.read(case, json.loads((case / "flapfoil.json").read_text()))
 
 
-def march(case: Path, processes: int, until: float, progress: bool | None = None):
-    """Run pimpleFoam on a written case from its latest written time to `until` (s)."""
+def march(case: Path, processes: int, until: float, progress: bool | None = None, label: str = "cfd"):
+    """Run pimpleFoam on a written case from its latest written time to `until` (s); `label`
+    names it on the progress display."""
     control = case / "system" / "controlDict"
     control.write_text(re.sub(r"endTime [^;]+;", f"endTime {until:.10g};", control.read_text(), count=1))
     _restartable(case)
+    _drop_superseded_forces(case)
     if processes > 1:
         decomposed = len(list(case.glob("processor*")))
         if decomposed and decomposed != processes:
@@ -97,7 +113,7 @@ def march(case: Path, processes: int, until: float, progress: bool | None = None
     period = json.loads((case / "flapfoil.json").read_text())
     period = period["t"][1] * period["steps_per_cycle"]
     _follow(cmd + ["-case", str(case)], cwd, case / "log.pimpleFoam", until, period,
-            sys.stderr.isatty() if progress is None else progress)
+            sys.stderr.isatty() if progress is None else progress, label)
 
 
 _MAPPED_VALUE = re.compile(r"(foil\s*\{[^{}]*?value\s+)nonuniform\s+List<vector>\s*\d+\s*\([^;]*?\)\s*;", re.S)
@@ -115,18 +131,45 @@ def _restartable(case: Path):
             latest.write_text(_MAPPED_VALUE.sub(r"\1uniform (0 0 0);", latest.read_text()))
 
 
+def _latest_time(folder: Path) -> float:
+    """The latest time a (serial or processor) case folder holds fields for."""
+    return max(_time_of(p) for p in folder.iterdir() if _time_of(p) is not None and (p / "U").exists())
+
+
+def _time_of(path: Path) -> float | None:
+    try:
+        return float(path.name)
+    except ValueError:
+        return None
+
+
+def _drop_superseded_forces(case: Path):
+    """The solver restarts from the latest written time and writes its forces into
+    postProcessing/forces/<that time>: the tables of earlier runs that started there or later
+    hold only rows it recomputes (and OpenFOAM would write beside them, as force_0.dat)."""
+    forces = case / "postProcessing" / "forces"
+    if not forces.exists():
+        return
+    ranks = sorted(case.glob("processor*"))
+    start = _latest_time(ranks[0] if ranks else case)
+    for run in forces.iterdir():
+        began = _time_of(run)
+        if began is not None and began >= start:
+            shutil.rmtree(run)
+
+
 _TIME = re.compile(r"^Time = ([0-9.eE+-]+)")
 _STEP = re.compile(r"^deltaT = ([0-9.eE+-]+)")
 
 
-def _follow(cmd: list[str], cwd: Path, log: Path, end_time: float, period: float, progress: bool):
+def _follow(cmd: list[str], cwd: Path, log: Path, end_time: float, period: float, progress: bool, label: str):
     """Run the solver, following its log: a progress bar of simulated time; divergence (a
     collapsing time step, a non-zero exit) is a SolverError with the last log lines."""
-    bar = _bar(progress)
-    with bar as b, open(log, "a") as fh:
-        task = b.add_task("cfd", total=end_time) if b is not None else None
+    with _DISPLAY.task(label, end_time, progress) as update, open(log, "a") as fh:
         proc = subprocess.Popen(cmd, cwd=cwd, env=openfoam.environment(), stdout=subprocess.PIPE,
                                 stderr=subprocess.STDOUT, text=True, bufsize=1)
+        with _RUNNING_LOCK:
+            _RUNNING.add(proc)
         try:
             for line in proc.stdout:
                 fh.write(line)
@@ -137,22 +180,57 @@ def _follow(cmd: list[str], cwd: Path, log: Path, end_time: float, period: float
                     raise SolverError(f"pimpleFoam diverged (time step {float(step.group(1)):.3g} s) in "
                                       f"{log.parent}:\n{openfoam.tail(log)}")
                 now = _TIME.match(line)
-                if now and task is not None:
-                    b.update(task, completed=float(now.group(1)))
+                if now:
+                    update(float(now.group(1)))
         except BaseException:
             if proc.poll() is None:
                 proc.terminate()
                 proc.wait()
             raise
-        code = proc.wait()
+        finally:
+            code = proc.wait()
+            with _RUNNING_LOCK:
+                _RUNNING.discard(proc)
     if code != 0:
         raise SolverError(f"pimpleFoam failed (exit {code}); case kept in {log.parent}:\n{openfoam.tail(log)}")
 
 
-def _bar(progress: bool):
-    if not progress:
-        return nullcontext(None)
-    from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
+_RUNNING: set[subprocess.Popen] = set()
+_RUNNING_LOCK = threading.Lock()
 
-    return Progress(TextColumn("cfd: simulated {task.completed:.3f} / {task.total:.3f} s"), BarColumn(),
-                    TimeRemainingColumn(), transient=True)
+
+class _Display:
+    """One rich progress display shared by the runs of this process, a bar per run."""
+
+    def __init__(self):
+        self.lock, self.progress, self.users = threading.Lock(), None, 0
+
+    @contextmanager
+    def task(self, label: str, total: float, show: bool):
+        """A bar of simulated time for one run (an update callable; a no-op when not `show`)."""
+        if not show:
+            yield lambda done: None
+            return
+        from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
+
+        with self.lock:
+            if self.progress is None:
+                self.progress = Progress(TextColumn("{task.description}: simulated {task.completed:.3f} / "
+                                                    "{task.total:.3f} s"), BarColumn(), TimeRemainingColumn(),
+                                         transient=True)
+                self.progress.start()
+            self.users += 1
+            task = self.progress.add_task(label, total=total)
+            progress = self.progress
+        try:
+            yield lambda done: progress.update(task, completed=done)
+        finally:
+            with self.lock:
+                progress.remove_task(task)
+                self.users -= 1
+                if not self.users:
+                    progress.stop()
+                    self.progress = None
+
+
+_DISPLAY = _Display()

@@ -44,6 +44,21 @@ def jobs(setup, motion) -> list:
             for i in range(speeds.size)]
 
 
+def concurrent_runs(options) -> int:
+    """Runs that fit on this machine at once: its cores over the MPI ranks of one run."""
+    import os
+
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
+    return max(1, cores // (options or CfdTable()).processes)
+
+
+def stop():
+    """End the OpenFOAM runs of this process (their cases resume later)."""
+    from ..cfd import solve
+
+    solve.stop()
+
+
 def simulate(setup, motion, polars=None, progress=None):
     """History of the CFD for every case of `motion` (each one OpenFOAM run, cached)."""
     from ..cfd import solve
