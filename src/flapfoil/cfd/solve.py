@@ -67,7 +67,8 @@ def _run_locked(job: jobs.Job, case: Path, progress: bool | None) -> results.For
         report = jobs.write(job, case)
         (case / MESH_REPORT).write_text(json.dumps(report))
     start = time.perf_counter()
-    forces = replace(solve(case, job.options.processes, job.end_time, progress, job.family), wall_s=time.perf_counter() - start,
+    forces = replace(solve(case, job.options.processes, job.end_time, progress,
+                                 "cfd morphing" if job.morphing else "cfd rigid"), wall_s=time.perf_counter() - start,
                      cells=json.loads((case / MESH_REPORT).read_text())["cells"])
     forces.save(done)
     if not job.options.keep_case:
