@@ -1,16 +1,19 @@
 """CFD cost: cells, solver steps and CPU time per cycle at each mesh level (from the kept cases
 of docs/cfd_runs.py's paper's-case runs: the verdict's cost is the medium line), and the MPI
 speed-up from 1 to 2 ranks measured now on the same stretch of the paper's case (medium mesh,
-morphing foil). Run the MPI part on an otherwise idle machine: ranks that share cores with other
-busy processes wait for a scheduler slice at every reduction.
+morphing foil), and with --coarse-wall the wall time of the coarse paper's case from an empty
+cache (1 + 1 cycles, both foils; on 2 cores flapfoil runs them at once). Run the timed parts on an
+otherwise idle machine: ranks that share cores with other busy processes wait for a scheduler
+slice at every reduction.
 
-    python benchmarks/bench_cfd.py [--stretch 0.25]
+    python benchmarks/bench_cfd.py [--stretch 0.25] [--coarse-wall]
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import re
 import shutil
 import sys
@@ -26,7 +29,7 @@ from flapfoil.case import derive, setup_of  # noqa: E402
 from flapfoil.cfd import job as jobs  # noqa: E402
 from flapfoil.cfd import results, solve  # noqa: E402
 from flapfoil.models import cfd  # noqa: E402
-from flapfoil.runner import FOILS, case_for_model, motion_for  # noqa: E402
+from flapfoil.runner import FOILS, case_for_model, motion_for, run_case  # noqa: E402
 
 
 def _cpu_per_step(log: Path) -> float:
@@ -76,9 +79,23 @@ def mpi_speedup(stretch: float):
           f"2 ranks {times[2]:.1f} s, speed-up {times[1] / times[2]:.2f}x")
 
 
+def coarse_wall():
+    """`flapfoil run`'s path on the coarse paper's case (1 + 1 cycles) from an empty cache."""
+    with tempfile.TemporaryDirectory() as tmp:
+        os.environ["FLAPFOIL_CACHE_DIR"] = tmp
+        start = time.perf_counter()
+        result = run_case(paper("coarse", cycles=1), "cfd")
+        wall = time.perf_counter() - start
+    print(f"coarse paper's case, 1 + 1 cycles, both foils ({cfd.concurrent_runs(None)} runs at once): "
+          f"{wall / 60:.1f} min wall, thrust gain {result.thrust_gain:.4f}")
+
+
 if __name__ == "__main__":
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--stretch", type=float, default=0.25, help="simulated seconds of the MPI comparison")
+    parser.add_argument("--coarse-wall", action="store_true", help="also time the coarse paper's case (~15 min)")
     args = parser.parse_args()
     per_level()
     mpi_speedup(args.stretch)
+    if args.coarse_wall:
+        coarse_wall()
