@@ -74,16 +74,13 @@ def mesh_convergence():
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))
     for foil, style in (("symmetric", "o-"), ("morphing", "s-")):
         axes[0].plot(h, [1e3 * study["levels"][k][foil]["mean_thrust_n"] for k in levels], style, label=foil)
-        rich = study.get(f"richardson_{foil}_thrust", {})
-        if rich.get("monotonic"):
-            axes[0].plot([0], [1e3 * rich["extrapolated"]], "k*", ms=10)
+        _limit(axes[0], study.get(f"richardson_{foil}_thrust", {}), 1e3)
     axes[0].set_ylabel("mean thrust [mN]")
-    axes[0].legend()
+    axes[0].legend(fontsize=7)
     axes[1].plot(h, [study["levels"][k]["thrust_gain"] for k in levels], "o-")
-    rich = study.get("richardson_thrust_gain", {})
-    if rich.get("monotonic"):
-        axes[1].plot([0], [rich["extrapolated"]], "k*", ms=10, label="Richardson")
-        axes[1].legend()
+    _limit(axes[1], study.get("richardson_thrust_gain", {}), 1.0)
+    if "richardson_thrust_gain" in study:
+        axes[1].legend(fontsize=7)
     axes[1].set_ylabel("thrust gain")
     for ax in axes:
         ax.set_xlabel("N_cells^-1/2")
@@ -95,6 +92,16 @@ def mesh_convergence():
     fig.tight_layout()
     fig.savefig(FIGURES / "cfd_mesh_convergence.png", dpi=110)
     plt.close(fig)
+
+
+def _limit(ax, rich: dict, scale: float):
+    """The Richardson limit at h = 0: a star where the levels converge, else the range of the
+    extrapolations under an assumed order 1-2."""
+    if rich.get("converging"):
+        ax.plot([0], [scale * rich["extrapolated"]], "k*", ms=10, label="Richardson")
+    elif rich:
+        ends = [scale * rich["assumed_order"][p]["extrapolated"] for p in ("1", "2")]
+        ax.plot([0, 0], ends, "k-", lw=3, alpha=0.5, label="extrapolated, order 1-2 (not converging)")
 
 
 def reference_scatter():

@@ -69,17 +69,25 @@ def summary(result) -> dict:
 
 
 def richardson(values: dict, cells: dict) -> dict:
-    """Observed order and extrapolated value from three levels (Roache): r from the cell counts
-    (2D: h ~ N^-1/2); None where the convergence is not monotonic."""
+    """Observed order and extrapolated value from three levels (Roache 1998; r from the cell
+    counts, 2D: h ~ N^-1/2), with the fine level's grid convergence index (safety factor 1.25).
+    In the asymptotic range the change shrinks from level to level with the same sign; outside
+    it (`converging` false) no order is observed, and the extrapolation under an assumed order
+    of 1 and of 2 (GCI safety factor 3) says how far the medium level might be from the limit."""
     fc, fm, ff = (values[k] for k in LEVELS)
     r = math.sqrt(cells["fine"] / cells["medium"])
-    e1, e2 = fm - ff, fc - fm
-    if e1 == 0 or e2 / e1 <= 0:
-        return {"monotonic": False, "ratio": r}
-    p = math.log(e2 / e1) / math.log(r)
-    exact = ff + (ff - fm) / (r**p - 1)
-    return {"monotonic": True, "ratio": r, "order": p, "extrapolated": exact,
-            "medium_error": fm / exact - 1, "gci_fine": 1.25 * abs((ff - fm) / ff) / (r**p - 1)}
+    coarse_step, fine_step = fm - fc, ff - fm
+    extrapolate = lambda p, safety: {"extrapolated": ff + fine_step / (r**p - 1),  # noqa: E731
+                                     "medium_error": fm / (ff + fine_step / (r**p - 1)) - 1,
+                                     "gci_fine": safety * abs(fine_step / ff) / (r**p - 1)}
+    out = {"ratio": r, "coarse_to_medium": coarse_step / fm, "medium_to_fine": fine_step / ff,
+           "converging": coarse_step != 0 and 0 < fine_step / coarse_step < 1}
+    if out["converging"]:
+        p = math.log(coarse_step / fine_step) / math.log(r)
+        out.update({"order": p, **extrapolate(p, 1.25)})
+    else:
+        out["assumed_order"] = {f"{p}": extrapolate(p, 3.0) for p in (1, 2)}
+    return out
 
 
 # --------------------------------------------------------------------------- validation
