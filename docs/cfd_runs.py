@@ -197,7 +197,7 @@ def write():
 
 def write_verdict(results: dict):
     """cfd_verdict.json: the medium run (1 + 2 cycles), the mesh study (1 + 1 cycles at every
-    level, Richardson where monotonic), the time step and camber transition studies (coarse)
+    level, Richardson where the levels converge), the time step and camber transition studies (coarse)
     and the fast models on the same schedules."""
     out = {"verdict": None, "mesh_study": {"levels": {}}, "runs": {}, "fast_models": {}}
     if "paper_medium" in results:
