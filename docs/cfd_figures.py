@@ -73,11 +73,14 @@ def mesh_convergence():
     h = np.array([study["levels"][k]["cells"] ** -0.5 for k in levels])
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))
     for foil, style in (("symmetric", "o-"), ("morphing", "s-")):
-        axes[0].plot(h, [1e3 * study["levels"][k][foil]["mean_thrust_n"] for k in levels], style, label=foil)
+        have = [i for i, k in enumerate(levels) if foil in study["levels"][k]]
+        axes[0].plot(h[have], [1e3 * study["levels"][levels[i]][foil]["mean_thrust_n"] for i in have], style,
+                     label=foil)
         _limit(axes[0], study.get(f"richardson_{foil}_thrust", {}), 1e3)
     axes[0].set_ylabel("mean thrust [mN]")
     axes[0].legend(fontsize=7)
-    axes[1].plot(h, [study["levels"][k]["thrust_gain"] for k in levels], "o-")
+    have = [i for i, k in enumerate(levels) if "thrust_gain" in study["levels"][k]]
+    axes[1].plot(h[have], [study["levels"][levels[i]]["thrust_gain"] for i in have], "o-")
     _limit(axes[1], study.get("richardson_thrust_gain", {}), 1.0)
     if "richardson_thrust_gain" in study:
         axes[1].legend(fontsize=7)

@@ -58,8 +58,9 @@ def run_foils(case, foils=FOILS, model="cfd") -> RunResult:
 
 
 def summary(result) -> dict:
-    """Metrics of both foils, the gain and the solver's cost, of a finished paper's-case run."""
-    out = {"thrust_gain": result.thrust_gain}
+    """Metrics of the foils, the gain (where both ran) and the solver's cost, of a finished
+    paper's-case run."""
+    out = {"thrust_gain": result.thrust_gain} if set(result.metrics) == set(FOILS) else {}
     for foil, m in result.metrics.items():
         out[foil] = {k: m[k] for k in ("mean_thrust_n", "thrust_coefficient", "efficiency", "mean_power_w",
                                        "mean_power_camber_w", "peak_vertical_n")}
@@ -138,6 +139,7 @@ def plan() -> dict:
     runs.update({f"heave_k{k:g}": (heave_case(k), SYMMETRIC) for k in HEAVE_K})
     runs.update({"kinsey_dumas_I": (kinsey_dumas_case("I"), SYMMETRIC)})
     runs.update({"paper_fine": (paper("fine", cycles=1), FOILS),
+                 "paper_fine_symmetric": (paper("fine", cycles=1), SYMMETRIC),   # the same run's first foil
                  "paper_coarse_co1": (paper("coarse", courant=1.0, cycles=1), SYMMETRIC),
                  "paper_coarse_co1_morphing": (paper("coarse", courant=1.0, cycles=1), ("morphing",))})
     return runs
@@ -207,7 +209,8 @@ def write_verdict(results: dict):
                           "cycles": r.case.simulation.cycles, "settle_cycles": r.case.simulation.settle_cycles,
                           "transition_time_s": r.case.motion.camber_transition_time,
                           "first_measured_cycle_gain": first.thrust_gain}
-    levels = {"coarse": results.get("paper_coarse"), "fine": results.get("paper_fine"),
+    levels = {"coarse": results.get("paper_coarse"),
+              "fine": results.get("paper_fine", results.get("paper_fine_symmetric")),
               "medium": first_cycles(results["paper_medium"], 1) if "paper_medium" in results else None}
     study = out["mesh_study"]
     for level in LEVELS:
@@ -215,10 +218,12 @@ def write_verdict(results: dict):
             study["levels"][level] = {**summary(levels[level]), "cells": _cells(levels[level])}
     if len(study["levels"]) == 3:
         cells = {k: v["cells"] for k, v in study["levels"].items()}
-        study["richardson_thrust_gain"] = richardson({k: study["levels"][k]["thrust_gain"] for k in LEVELS}, cells)
-        for foil in FOILS:
-            study[f"richardson_{foil}_thrust"] = richardson(
-                {k: study["levels"][k][foil]["mean_thrust_n"] for k in LEVELS}, cells)
+        quantities = {f"{foil}_thrust": (lambda m, foil=foil: m.get(foil, {}).get("mean_thrust_n")) for foil in FOILS}
+        quantities["thrust_gain"] = lambda m: m.get("thrust_gain")
+        for name, value in quantities.items():     # those every level has (the fine one may lack a foil)
+            values = {k: value(study["levels"][k]) for k in LEVELS}
+            if None not in values.values():
+                study[f"richardson_{name}"] = richardson(values, cells)
     if {"coarse", "medium"} <= set(study["levels"]):
         c, m = study["levels"]["coarse"], study["levels"]["medium"]
         study["coarse_vs_medium"] = {"thrust_gain": c["thrust_gain"] / m["thrust_gain"] - 1,
