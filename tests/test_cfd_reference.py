@@ -15,12 +15,11 @@ from flapfoil.cfd import reference
 ROWS = reference.load()
 
 
-def test_the_reference_set_holds_grid_points_and_the_paper_point():
-    """The set is built over several sittings (docs/cfd.md says which points are still to run):
-    every row is a point of the grid, once, and the paper's point is there."""
+def test_the_reference_set_holds_the_whole_grid_and_the_paper_point():
+    """Every point of the grid (St 0.2 / 0.3 / 0.4 x alpha_max 15 / 25 deg and the paper's), once."""
     names = [r["point"] for r in ROWS]
-    assert "paper" in names and len(set(names)) == len(names)
-    assert set(names) <= {p.name for p in reference.POINTS}
+    assert len(set(names)) == len(names) == 7
+    assert set(names) == {p.name for p in reference.POINTS} and "paper" in names
     for r in ROWS:
         for foil in reference.FOILS:
             assert r[f"{foil}_mean_thrust_n"] > 0                      # every point is a propulsor
