@@ -87,7 +87,7 @@ def mesh_convergence():
     axes[1].set_ylabel("thrust gain")
     for ax in axes:
         ax.set_xlabel("N_cells^-1/2")
-        ax.set_xlim(left=0)
+        ax.set_xlim(left=-0.0004)   # the limit at h = 0 clear of the axis
         ax.grid(alpha=0.3)
         for k, x in zip(levels, h):
             ax.annotate(k, (x, ax.get_ylim()[0]), fontsize=7, ha="center", va="bottom")
