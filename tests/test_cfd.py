@@ -348,6 +348,35 @@ def test_stop_ends_a_running_solver_and_its_case_resumes(tmp_path):
     assert results.table(folder / "postProcessing" / "forces", "force.dat")[-1, 0] > 0.0019
 
 
+def test_a_run_begun_before_a_stop_does_not_start_its_solver(tmp_path, monkeypatch):
+    """A foil still waiting or meshing when the other one fails must not start pimpleFoam after
+    the stop (the runner would otherwise wait for its whole run): held at its case lock here."""
+    import fcntl
+    import threading
+
+    monkeypatch.setenv("FLAPFOIL_CACHE_DIR", str(tmp_path))
+    job = _job(QUICK)
+    lock_path = solve.cache_root() / f"{jobs.key(job)}.lock"
+    lock_path.parent.mkdir(parents=True)
+    outcome = {}
+
+    def run():
+        try:
+            solve.run(job, progress=False)
+        except openfoam.SolverError as err:
+            outcome["error"] = str(err)
+
+    with open(lock_path, "a") as held:
+        fcntl.flock(held, fcntl.LOCK_EX)
+        worker = threading.Thread(target=run)
+        worker.start()
+        worker.join(timeout=2.0)        # it waits for the lock, its run begun
+        cfd.stop()
+    worker.join(timeout=60)
+    assert not worker.is_alive() and "stopped before pimpleFoam started" in outcome.get("error", ""), outcome
+    solve.march(solve.cache_root() / jobs.key(job), 1, 0.001, progress=False)   # the kept case runs later
+
+
 def test_solver_failure_is_exit_1_with_the_log_and_the_kept_case(tmp_path):
     job = _job(QUICK)
     folder = tmp_path / "broken"

@@ -42,15 +42,22 @@ def run(job: jobs.Job, progress: bool | None = None) -> results.Forces:
     openfoam.require("gmshToFoam", "checkMesh", "pimpleFoam")
     case = cache_root() / jobs.key(job)
     case.parent.mkdir(parents=True, exist_ok=True)
-    with open(case.with_suffix(".lock"), "a") as lock:
-        fcntl.flock(lock, fcntl.LOCK_EX)
-        return _run_locked(job, case, progress)
+    _BEGUN.stops = _stops
+    try:
+        with open(case.with_suffix(".lock"), "a") as lock:
+            fcntl.flock(lock, fcntl.LOCK_EX)
+            return _run_locked(job, case, progress)
+    finally:
+        del _BEGUN.stops
 
 
 def stop():
-    """Terminate every solver this process is running (another run failed, or an interrupt):
-    each one's case stays in the cache and resumes from its last written time."""
+    """Terminate every solver this process is running (another run failed, or an interrupt),
+    and keep the runs begun before this call that are still meshing from starting theirs: each
+    case stays in the cache and resumes from its last written time."""
+    global _stops
     with _RUNNING_LOCK:
+        _stops += 1
         running = list(_RUNNING)
     for proc in running:
         if proc.poll() is None:
@@ -167,9 +174,11 @@ def _follow(cmd: list[str], cwd: Path, log: Path, end_time: float, period: float
     """Run the solver, following its log: a progress bar of simulated time; divergence (a
     collapsing time step, a non-zero exit) is a SolverError with the last log lines."""
     with _DISPLAY.task(label, end_time, progress) as update, open(log, "a") as fh:
-        proc = subprocess.Popen(cmd, cwd=cwd, env=openfoam.environment(), stdout=subprocess.PIPE,
-                                stderr=subprocess.STDOUT, text=True, bufsize=1)
         with _RUNNING_LOCK:
+            if getattr(_BEGUN, "stops", _stops) != _stops:
+                raise SolverError(f"stopped before pimpleFoam started; case kept in {log.parent}")
+            proc = subprocess.Popen(cmd, cwd=cwd, env=openfoam.environment(), stdout=subprocess.PIPE,
+                                    stderr=subprocess.STDOUT, text=True, bufsize=1)
             _RUNNING.add(proc)
         try:
             for line in proc.stdout:
@@ -198,6 +207,8 @@ def _follow(cmd: list[str], cwd: Path, log: Path, end_time: float, period: float
 
 _RUNNING: set[subprocess.Popen] = set()
 _RUNNING_LOCK = threading.Lock()
+_stops = 0                   # calls of stop() so far
+_BEGUN = threading.local()   # .stops: the count when this thread's run began (run())
 
 
 class _Display:
