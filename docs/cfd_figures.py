@@ -16,7 +16,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from cfd_runs import DATA, FIGURES, LEVELS, SYMMETRIC, finished, kinsey_dumas_case, paper, run_foils  # noqa: E402
+from cfd_runs import DATA, FIGURES, LEVELS, SYMMETRIC, finished, kinsey_dumas_case, paper  # noqa: E402
 
 from flapfoil.cfd import reference  # noqa: E402
 from flapfoil.runner import run_case  # noqa: E402
@@ -141,7 +141,7 @@ def kinsey_dumas():
     case = kinsey_dumas_case("I")
     if not finished(case, SYMMETRIC):
         return
-    h = run_foils(case, SYMMETRIC).histories["symmetric"]
+    h = run_case(case, "cfd", SYMMETRIC).histories["symmetric"]
     q = 0.5 * case.flow.density * case.flow.speed**2 * case.foil.chord * case.foil.span
     phase, w = _cycle(h)
     fig, ax = plt.subplots(figsize=(7, 4))

@@ -52,11 +52,6 @@ def paper(mesh="medium", courant=2.0, transition=0.5, cycles=2, settle=1):
 SYMMETRIC = ("symmetric",)
 
 
-def run_foils(case, foils=FOILS, model="cfd") -> RunResult:
-    """`runner.run_case` of the CFD, restricted to `foils`."""
-    return run_case(case, model, tuple(foils))
-
-
 def summary(result) -> dict:
     """Metrics of the foils, the gain (where both ran) and the solver's cost, of a finished
     paper's-case run."""
@@ -78,9 +73,12 @@ def richardson(values: dict, cells: dict) -> dict:
     fc, fm, ff = (values[k] for k in LEVELS)
     r = math.sqrt(cells["fine"] / cells["medium"])
     coarse_step, fine_step = fm - fc, ff - fm
-    extrapolate = lambda p, safety: {"extrapolated": ff + fine_step / (r**p - 1),  # noqa: E731
-                                     "medium_error": fm / (ff + fine_step / (r**p - 1)) - 1,
-                                     "gci_fine": safety * abs(fine_step / ff) / (r**p - 1)}
+
+    def extrapolate(p, safety):
+        limit = ff + fine_step / (r**p - 1)
+        return {"extrapolated": limit, "medium_error": fm / limit - 1,
+                "gci_fine": safety * abs(fine_step / ff) / (r**p - 1)}
+
     out = {"ratio": r, "coarse_to_medium": coarse_step / fm, "medium_to_fine": fine_step / ff,
            "converging": coarse_step != 0 and 0 < fine_step / coarse_step < 1}
     if out["converging"]:
@@ -185,13 +183,13 @@ def run(names):
     for name in names or list(runs):
         case, foils = runs[name]
         start = time.perf_counter()
-        result = run_foils(case, foils)
+        result = run_case(case, "cfd", foils)
         gain = f"gain {result.thrust_gain:.3f}, " if len(foils) == 2 else ""
         print(f"{name}: {gain}{time.perf_counter() - start:.0f} s", flush=True)
 
 
 def write():
-    results = {name: run_foils(case, foils) for name, (case, foils) in plan().items() if finished(case, foils)}
+    results = {name: run_case(case, "cfd", foils) for name, (case, foils) in plan().items() if finished(case, foils)}
     write_verdict(results)
     write_reference(results)
     write_validation(results)
@@ -218,12 +216,13 @@ def write_verdict(results: dict):
             study["levels"][level] = {**summary(levels[level]), "cells": _cells(levels[level])}
     if len(study["levels"]) == 3:
         cells = {k: v["cells"] for k, v in study["levels"].items()}
-        quantities = {f"{foil}_thrust": (lambda m, foil=foil: m.get(foil, {}).get("mean_thrust_n")) for foil in FOILS}
-        quantities["thrust_gain"] = lambda m: m.get("thrust_gain")
-        for name, value in quantities.items():     # those every level has (the fine one may lack a foil)
-            values = {k: value(study["levels"][k]) for k in LEVELS}
-            if None not in values.values():
-                study[f"richardson_{name}"] = richardson(values, cells)
+        by_level = study["levels"]                 # the fine level may lack a foil, and so the gain
+        for foil in FOILS:
+            if all(foil in m for m in by_level.values()):
+                study[f"richardson_{foil}_thrust"] = richardson(
+                    {k: by_level[k][foil]["mean_thrust_n"] for k in LEVELS}, cells)
+        if all("thrust_gain" in m for m in by_level.values()):
+            study["richardson_thrust_gain"] = richardson({k: by_level[k]["thrust_gain"] for k in LEVELS}, cells)
     if {"coarse", "medium"} <= set(study["levels"]):
         c, m = study["levels"]["coarse"], study["levels"]["medium"]
         study["coarse_vs_medium"] = {"thrust_gain": c["thrust_gain"] / m["thrust_gain"] - 1,

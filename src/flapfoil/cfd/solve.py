@@ -141,7 +141,7 @@ def _restartable(case: Path):
 
 def _latest_time(folder: Path) -> float:
     """The latest time a (serial or processor) case folder holds fields for."""
-    return max(_time_of(p) for p in folder.iterdir() if _time_of(p) is not None and (p / "U").exists())
+    return max(t for p in folder.iterdir() if (t := _time_of(p)) is not None and (p / "U").exists())
 
 
 def _time_of(path: Path) -> float | None:
