@@ -185,3 +185,42 @@ def test_report_section_lists_every_loop(results, tmp_path):
     assert "| cm | 0.06 |" in text and "not measured" in text
     sl.figure(results[-2:], tmp_path / "loops.png")
     assert (tmp_path / "loops.png").stat().st_size > 20_000
+
+
+def _synthetic(key, offset, k=0.1):
+    phase = np.linspace(0.0, 2 * np.pi, 97)[:-1]
+    return sl.Loop(key, "NACA0012", 4e6, 15.0, 10.0, k, "synthetic", {"cl": (phase, np.sin(phase) + offset)})
+
+
+def test_repeatability_of_two_frames_a_constant_apart():
+    """Frames d apart everywhere: frame-to-frame rms d, floor d / 2, the mean curve d / 2 from each."""
+    rep = sl.repeatability((_synthetic("a", 0.0), _synthetic("b", 0.3)), "cl")
+    np.testing.assert_allclose(rep.pairwise, [[0.0, 0.3], [0.3, 0.0]], atol=1e-12)
+    assert rep.bound == pytest.approx(0.15)
+    np.testing.assert_allclose(rep.about_mean, [0.15, 0.15], atol=1e-6)   # linear interpolation of sin
+
+
+def test_repeat_groups_join_one_nominal_motion_only():
+    loops = [_synthetic("a", 0.0, 0.099), _synthetic("b", 0.0, 0.103), _synthetic("c", 0.0, 0.15)]
+    assert [tuple(lp.key for lp in g) for g in sl.repeat_groups(loops)] == [("a", "b")]
+    groups = {tuple(lp.key for lp in g) for g in sl.repeat_groups(sl.load_loops())}
+    assert ("mcalister_15_10_0p099", "mcalister_15_10_0p0990", "mcalister_15_10_0p100",
+            "mcalister_15_10_0p103") in groups and len(groups) == 4
+
+
+def test_repeated_frames_differ_by_more_than_the_model_does_over_their_k(results):
+    """The McAlister frames of one nominal motion lie 0.36-0.41 apart in Cl (rms) while the model's
+    own loops over the same k range differ by less than a tenth of that: the scatter is in the
+    data, not a k effect. It puts the Cd target out of any model's reach on every deep group and
+    the Cl target on two of the three."""
+    by_key = {r.loop.key: r for r in results}
+    beyond = {"cl": 0, "cd": 0}
+    groups = [g for g in sl.repeat_groups([r.loop for r in results]) if by_key[g[0].key].deep]
+    for g in groups:
+        for coef in beyond:
+            rep = sl.repeatability(g, coef)
+            own = np.array([by_key[lp.key].curves["dynamic-stall"][coef] for lp in g])
+            spread = np.sqrt(np.mean((own[:, None] - own[None]) ** 2, axis=-1)).max()
+            assert spread < 0.1 * np.max(rep.pairwise), (g[0].key, coef, spread)
+            beyond[coef] += rep.bound > sl.TARGET[coef]
+    assert len(groups) == 3 and beyond == {"cl": 2, "cd": 3}, beyond

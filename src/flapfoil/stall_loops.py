@@ -175,6 +175,63 @@ def rms_errors(loop: Loop, curve: dict) -> dict[str, float]:
     return out
 
 
+REPEAT_K_TOLERANCE = 0.06   # frames of one nominal motion whose k differ by at most 6 %
+
+
+def repeat_groups(loops) -> list[tuple[Loop, ...]]:
+    """Frames that repeat one nominal motion: same section, mean and amplitude, k within
+    REPEAT_K_TOLERANCE of the group's lowest (two or more frames per group)."""
+    groups: list[list[Loop]] = []
+    for lp in sorted(loops, key=lambda x: (x.section, x.mean_deg, x.amplitude_deg, x.k)):
+        first = groups[-1][0] if groups else None
+        if first is not None and (first.section, first.mean_deg, first.amplitude_deg) == (
+                lp.section, lp.mean_deg, lp.amplitude_deg) and lp.k <= first.k * (1 + REPEAT_K_TOLERANCE):
+            groups[-1].append(lp)
+        else:
+            groups.append([lp])
+    return [tuple(g) for g in groups if len(g) > 1]
+
+
+def on_phase_grid(loop: Loop, coef: str, steps: int = STEPS) -> np.ndarray:
+    """Measured coefficient interpolated (periodic) on the phases 2 pi n / steps."""
+    phase, value = loop.measured[coef]
+    phase = np.mod(phase, 2 * np.pi)
+    order = np.argsort(phase)
+    return np.interp(2 * np.pi * np.arange(steps) / steps, phase[order], value[order], period=2 * np.pi)
+
+
+@dataclass(frozen=True)
+class Repeatability:
+    """How far repeated frames of one nominal motion lie from each other (one coefficient).
+
+    pairwise[i, j]: rms of frame i - frame j over the cycle (uniform phase grid). By the triangle
+    inequality no single prediction p has rms(p - frame i) and rms(p - frame j) both below
+    pairwise[i, j] / 2: `bound` is that floor for the most distant pair. about_mean[i]: rms of the
+    frames' mean curve against frame i at its measured phases (the metric of rms_errors)."""
+
+    frames: tuple
+    coef: str
+    pairwise: np.ndarray
+    about_mean: np.ndarray
+
+    @property
+    def bound(self) -> float:
+        return float(np.max(self.pairwise)) / 2.0
+
+
+def repeatability(frames, coef: str, steps: int = STEPS) -> Repeatability:
+    grid = np.array([on_phase_grid(lp, coef, steps) for lp in frames])
+    pairwise = np.sqrt(np.mean((grid[:, None, :] - grid[None, :, :]) ** 2, axis=-1))
+    mean_curve = {"phase": 2 * np.pi * np.arange(steps) / steps, coef: grid.mean(axis=0)}
+    about_mean = np.array([rms_errors(_only(lp, coef), mean_curve)[coef] for lp in frames])
+    return Repeatability(tuple(frames), coef, pairwise, about_mean)
+
+
+def _only(loop: Loop, coef: str) -> Loop:
+    return Loop(loop.key, loop.section, loop.reynolds, loop.mean_deg, loop.amplitude_deg, loop.k, loop.source,
+                {coef: loop.measured[coef]})
+
+
 @dataclass
 class LoopResult:
     loop: Loop
@@ -237,6 +294,36 @@ def report_lines(results, figure_name: str) -> list[str]:
     for coef, s in summary(results).items():
         lines.append(f"| {coef} | {s['target']:g} | {s['met']} of {s['loops']} | {s['below_quasi_steady']} of "
                      f"{s['loops']} | {s['worst_dynamic-stall']:.3f} | {s['worst_quasi-steady']:.3f} |")
+    return lines + [""] + repeatability_lines(results)
+
+
+def repeatability_lines(results, model: str = "dynamic-stall") -> list[str]:
+    """Markdown: how far repeated frames of one nominal motion lie apart, against the targets and
+    the model's errors on them (Repeatability)."""
+    by_key = {r.loop.key: r for r in results}
+    groups = [g for g in repeat_groups([r.loop for r in results]) if all(lp.key in by_key for lp in g)]
+    if not groups:
+        return []
+    lines = ["### Repeatability of the measurements", "",
+             f"Frames that repeat one nominal motion (same section, mean and amplitude, k within "
+             f"{100 * REPEAT_K_TOLERANCE:g} %) differ from each other. By the triangle inequality no single prediction",
+             "comes closer (rms over the cycle) than half the largest frame-to-frame difference to both frames of that "
+             "pair: that floor, against the targets, is the best any model of (mean, amplitude, k) can do on the group.",
+             "", f"| frames (k) | deep | coefficient | largest frame-to-frame rms | floor for any prediction (target) | "
+             f"frames' mean curve against each frame | {model} against each frame | {model}'s own spread over the k |",
+             "|---|---|---|---|---|---|---|---|"]
+    for g in groups:
+        deep = by_key[g[0].key].deep
+        for coef in (c for c in COEFFICIENTS if all(c in lp.measured for lp in g)):
+            rep = repeatability(g, coef)
+            own = np.array([by_key[lp.key].curves[model][coef] for lp in g])
+            spread = float(np.sqrt(np.mean((own[:, None] - own[None]) ** 2, axis=-1)).max())
+            cells = (", ".join(lp.label.rsplit("= ", 1)[-1] for lp in g), "yes" if deep else "no", coef,
+                     f"{np.max(rep.pairwise):.3f}", f"{rep.bound:.3f} ({TARGET[coef]:g})",
+                     " / ".join(f"{x:.3f}" for x in rep.about_mean),
+                     " / ".join(f"{by_key[lp.key].rms[model][coef]:.3f}" for lp in g), f"{spread:.3f}")
+            lines.append(f"| {g[0].section} {g[0].mean_deg:g} +- {g[0].amplitude_deg:g} deg, k = " + " | ".join(cells)
+                         + " |")
     return lines + [""]
 
 
