@@ -46,6 +46,21 @@ def test_csv_polars_reproduce_the_source_they_came_from(tmp_path, capsys, monkey
     assert abs(from_file["foils"]["symmetric"]["mean_vertical_n"]) < 1e-9
 
 
+def test_csv_polars_skip_a_source_header(tmp_path):
+    from flapfoil.polars import Polars
+    from flapfoil.polars.csv_source import load_csv_table
+
+    family = MorphingFamily.from_names("NACA0012", "NACA6412")
+    plain = write_polar_file(tmp_path / "polar.csv")
+    headed = tmp_path / "headed.csv"
+    headed.write_text("# Source: a header line naming where the numbers come from\n# and a second one\n"
+                      + plain.read_text())
+    a = np.radians(np.linspace(-20.0, 20.0, 41))
+    p, q = (Polars(load_csv_table(str(f), family), 1e4) for f in (plain, headed))
+    for d in (0.0, 1.0):
+        np.testing.assert_array_equal(p(a, d).cl, q(a, d).cl)
+
+
 def test_csv_polars_levels_between_are_interpolated(tmp_path):
     from flapfoil.polars import Polars
     from flapfoil.polars.csv_source import load_csv_table
@@ -63,6 +78,7 @@ def test_csv_polars_levels_between_are_interpolated(tmp_path):
     ("delta,alpha_deg,cl,cd,cm\n", "has no rows"),
     ("delta,alpha_deg,cl,cd,cm\n0,zero,0,0.01,0\n", "line 2, column alpha_deg"),
     ("delta,alpha_deg,cl,cd,cm\n0,0,nan,0.01,0\n", "line 2, column cl: not finite"),
+    ("# source header\n# second line\ndelta,alpha_deg,cl,cd,cm\n0,zero,0,0.01,0\n", "line 4, column alpha_deg"),
     ("delta,alpha_deg,cl,cd,cm\n-1,0,0,0.01,0\n", "column delta must lie in [0, 1]"),
     ("delta,alpha_deg,cl,cd,cm\n0,0,0,0.01,0\n0,1,0.1,0.01,0\n0,-1,-0.1,0.01,0\n", "rows at delta = 0 and delta = 1"),
 ])

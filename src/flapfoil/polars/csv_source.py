@@ -1,5 +1,6 @@
 """A polar table from a user's CSV file: columns alpha_deg, cl, cd, cm and delta
-(camber command; rows for delta >= 0 at least at 0 and 1), optional re.
+(camber command; rows for delta >= 0 at least at 0 and 1), optional re; lines starting
+with '#' (a source header) are skipped.
 
 Rows go through the same post-stall extension as the other sources (trust 1 on the
 given angles); delta < 0 follows from the mirror identity; levels between the given
@@ -26,7 +27,9 @@ def load_csv_table(path: str, family, field: str = "polars") -> PolarTable:
         raise InputError(f"{field}: {path!r} is neither 'neuralfoil', 'xfoil' nor a readable CSV polar file")
     try:
         with p.open(newline="") as f:
-            rows = list(csv.DictReader(f))
+            lines = f.readlines()
+        header = next((i for i, line in enumerate(lines) if not line.startswith("#")), len(lines))
+        rows = list(csv.DictReader(lines[header:]))
     except (OSError, UnicodeDecodeError, csv.Error) as err:
         raise InputError(f"{field}: cannot read {path!r} ({err})") from None
     if not rows:
@@ -35,7 +38,7 @@ def load_csv_table(path: str, family, field: str = "polars") -> PolarTable:
     if missing:
         raise InputError(f"{field}: {path!r} lacks column(s) {', '.join(missing)}; needs {', '.join(REQUIRED)}")
     cols = {c: [] for c in (*REQUIRED, "re")}
-    for n, row in enumerate(rows, start=2):
+    for n, row in enumerate(rows, start=header + 2):
         for c in cols:
             if c == "re" and "re" not in row:
                 continue
