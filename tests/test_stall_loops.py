@@ -57,7 +57,9 @@ def test_deep_stall_loops_are_well_past_static_stall(results):
 
 # Measured (this model, NeuralFoil polars; worst deep loop): Cl 0.596, Cd 0.313, Cm 0.099.
 # Why these are missed is in docs/dynamic_stall.md (return-stroke lift below the Kirchhoff floor,
-# the polar's post-stall suction and moment, frame-to-frame scatter of the McAlister data).
+# the polar's post-stall suction and moment, frame-to-frame scatter of the McAlister data: no
+# prediction can meet the Cd target on every frame of any deep McAlister group, nor the Cl target
+# in two of the three, test_repeated_frames_differ_by_more_than_the_model_does_over_their_k).
 MISSED = {"cl": "worst 0.596 (15 +- 10, k = 0.153) > 0.2", "cd": "worst 0.313 (15 +- 10, k = 0.153) > 0.08",
           "cm": "worst 0.099 (NACA 0015 20 +- 10) > 0.06"}
 RECORDED_WORST = {"cl": 0.596, "cd": 0.313, "cm": 0.099}
