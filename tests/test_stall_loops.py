@@ -228,22 +228,22 @@ def test_repeated_frames_differ_by_more_than_the_model_does_over_their_k(results
     assert len(groups) == 3 and beyond == {"cl": 2, "cd": 3}, beyond
 
 
-def test_the_test_polar_separates_the_polar_error_from_the_model_error(results):
+def test_the_supplied_polar_separates_the_polar_error_from_the_model_error(results):
     """The NACA 0015 loops on the static table they came with: the model's Cd and Cm errors fall
     against NeuralFoil's polar (that share is the polar's), and the model stays below
     quasi-steady on the same table in Cl and Cm. Measured: Cd 0.112 / 0.150 (NeuralFoil 0.162 /
     0.236), Cm 0.064 / 0.082 (0.080 / 0.099); Cl 0.279 / 0.356 against quasi-steady's 0.530 / 0.570."""
     ds, qs = "dynamic-stall", "quasi-steady"
-    rows = [r for r in results if ds + sl.ON_TEST_POLAR in r.rms]
+    rows = [r for r in results if ds + sl.ON_SUPPLIED_POLAR in r.rms]
     assert {r.loop.section for r in rows} == {"NACA0015"} and len(rows) == 2
     for r in rows:
         e = r.rms
         for coef in ("cd", "cm"):
-            assert e[ds + sl.ON_TEST_POLAR][coef] < 0.85 * e[ds][coef], (r.loop.key, coef)
+            assert e[ds + sl.ON_SUPPLIED_POLAR][coef] < 0.85 * e[ds][coef], (r.loop.key, coef)
         for coef in ("cl", "cm"):
-            assert e[ds + sl.ON_TEST_POLAR][coef] < e[qs + sl.ON_TEST_POLAR][coef], (r.loop.key, coef)
+            assert e[ds + sl.ON_SUPPLIED_POLAR][coef] < e[qs + sl.ON_SUPPLIED_POLAR][coef], (r.loop.key, coef)
     # the table is the packaged file: it stalls at 14 deg (its Cl maximum, 1.2653)
-    pol = sl.test_polars_for("NACA0015", sl.NACA0015_RE)
+    pol = sl.supplied_polars_for("NACA0015", sl.NACA0015_RE)
     a = np.radians(np.arange(0.0, 24.5, 0.5))
     cl = pol(a, np.zeros_like(a)).cl
     assert np.degrees(a[np.argmax(cl)]) == pytest.approx(14.0) and cl.max() == pytest.approx(1.2653, abs=1e-4)

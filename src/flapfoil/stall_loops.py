@@ -12,7 +12,7 @@ header lines):
   mean, amplitude and phase are fitted to the measured alpha.
 Each loop is run through a model on the NeuralFoil polar of its section at its Re (pure pitch
 about c/4, alpha = mean + amp sin(phase)) and compared at the measured phases; the NACA 0015
-loops also on the static table that OpenFAST's UA tests use for them (TEST_POLARS), which
+loops also on the static table that OpenFAST's UA tests use for them (SUPPLIED_POLARS), which
 separates the model's error from the polar's.
 """
 
@@ -33,12 +33,12 @@ DEEP_MARGIN_DEG = 5.0     # deep stall: alpha_max at least this far past the pol
 COEFFICIENTS = ("cl", "cd", "cm")
 TARGET = {"cl": 0.2, "cd": 0.08, "cm": 0.06}   # rms targets on the deep-stall loops
 STEPS = 720
-TEST_POLARS = {"NACA0015": "openfast_UA_NACA0015_static_polar.csv"}   # static tables the tests came with
-ON_TEST_POLAR = " on the test's polar"
-SHORT = {"dynamic-stall": "DS", "quasi-steady": "QS", "dynamic-stall" + ON_TEST_POLAR: "DS*",
-         "quasi-steady" + ON_TEST_POLAR: "QS*"}
-STYLES = (("dynamic-stall", "r-"), ("quasi-steady", "b--"), ("dynamic-stall" + ON_TEST_POLAR, "g-"),
-          ("quasi-steady" + ON_TEST_POLAR, "c--"))
+SUPPLIED_POLARS = {"NACA0015": "openfast_UA_NACA0015_static_polar.csv"}   # static tables the tests came with
+ON_SUPPLIED_POLAR = " on the supplied polar"
+SHORT = {"dynamic-stall": "DS", "quasi-steady": "QS", "dynamic-stall" + ON_SUPPLIED_POLAR: "DS*",
+         "quasi-steady" + ON_SUPPLIED_POLAR: "QS*"}
+STYLES = (("dynamic-stall", "r-"), ("quasi-steady", "b--"), ("dynamic-stall" + ON_SUPPLIED_POLAR, "g-"),
+          ("quasi-steady" + ON_SUPPLIED_POLAR, "c--"))
 
 
 @dataclass(frozen=True)
@@ -127,13 +127,13 @@ def polars_for(section: str, reynolds: float):
 
 
 @lru_cache(maxsize=4)
-def test_polars_for(section: str, reynolds: float):
-    """The static table packaged with a section's loops (TEST_POLARS), as a polar table."""
+def supplied_polars_for(section: str, reynolds: float):
+    """The static table packaged with a section's loops (SUPPLIED_POLARS), as a polar table."""
     from .polars import Polars
     from .polars.csv_source import load_csv_table
     from .sections import MorphingFamily
 
-    with resources.as_file(resources.files("flapfoil").joinpath(DATA, TEST_POLARS[section])) as path:
+    with resources.as_file(resources.files("flapfoil").joinpath(DATA, SUPPLIED_POLARS[section])) as path:
         return Polars(load_csv_table(str(path), MorphingFamily.from_names(section, section)), reynolds)
 
 
@@ -260,17 +260,17 @@ class LoopResult:
 
 
 def compare(model_names=("dynamic-stall", "quasi-steady"), steps: int = STEPS) -> list[LoopResult]:
-    """Every packaged loop through each model, with the rms errors; loops with a test's polar
-    (TEST_POLARS) also on it, under the model's name + ON_TEST_POLAR."""
+    """Every packaged loop through each model, with the rms errors; loops with a supplied static polar
+    (SUPPLIED_POLARS) also on it, under the model's name + ON_SUPPLIED_POLAR."""
     loops = load_loops()
     results = []
     curves = {m: simulate_loops(loops, m, steps) for m in model_names}
-    with_table = [lp for lp in loops if lp.section in TEST_POLARS]
-    on_table = {m: dict(zip((lp.key for lp in with_table), simulate_loops(with_table, m, steps, test_polars_for)))
+    with_table = [lp for lp in loops if lp.section in SUPPLIED_POLARS]
+    on_table = {m: dict(zip((lp.key for lp in with_table), simulate_loops(with_table, m, steps, supplied_polars_for)))
                 for m in model_names}
     for i, lp in enumerate(loops):
         c = {m: curves[m][i] for m in model_names}
-        c.update({m + ON_TEST_POLAR: on_table[m][lp.key] for m in model_names if lp.key in on_table[m]})
+        c.update({m + ON_SUPPLIED_POLAR: on_table[m][lp.key] for m in model_names if lp.key in on_table[m]})
         results.append(LoopResult(lp, is_deep(lp), c, {m: rms_errors(lp, cu) for m, cu in c.items()}))
     return results
 
@@ -321,25 +321,25 @@ def report_lines(results, figure_name: str) -> list[str]:
     for coef, s in summary(results).items():
         lines.append(f"| {coef} | {s['target']:g} | {s['met']} of {s['loops']} | {s['below_quasi_steady']} of "
                      f"{s['loops']} | {s['worst_dynamic-stall']:.3f} | {s['worst_quasi-steady']:.3f} |")
-    return lines + [""] + test_polar_lines(results) + repeatability_lines(results)
+    return lines + [""] + supplied_polar_lines(results) + repeatability_lines(results)
 
 
-def test_polar_lines(results) -> list[str]:
-    """Markdown: the loops that came with a static table (TEST_POLARS), both models on it against
+def supplied_polar_lines(results) -> list[str]:
+    """Markdown: the loops that came with a static table (SUPPLIED_POLARS), both models on it against
     both on NeuralFoil's polar."""
-    rows = [r for r in results if "dynamic-stall" + ON_TEST_POLAR in r.rms]
+    rows = [r for r in results if "dynamic-stall" + ON_SUPPLIED_POLAR in r.rms]
     if not rows:
         return []
-    lines = ["### On the test's own static polar", "",
+    lines = ["### On the static polar supplied with the loops", "",
              "The NACA 0015 loops came with the static table that OpenFAST's UA tests run them on (`"
-             + "`, `".join(TEST_POLARS.values()) + "`; second-hand, origin not stated). The same models on it",
+             + "`, `".join(SUPPLIED_POLARS.values()) + "`; second-hand, origin not stated). The same models on it",
              "(DS*, QS*) against NeuralFoil's polar (DS, QS) separate the model's error from the polar's.", "",
-             "| loop | coefficient | DS* / QS* (test's polar) | DS / QS (NeuralFoil) | target |", "|---|---|---|---|---|"]
+             "| loop | coefficient | DS* / QS* (supplied polar) | DS / QS (NeuralFoil) | target |", "|---|---|---|---|---|"]
     for r in rows:
         for coef in (c for c in COEFFICIENTS if c in r.loop.measured):
             e = {m: r.rms[m][coef] for m in r.rms}
-            lines.append(f"| {r.loop.label} | {coef} | {e['dynamic-stall' + ON_TEST_POLAR]:.3f} / "
-                         f"{e['quasi-steady' + ON_TEST_POLAR]:.3f} | {e['dynamic-stall']:.3f} / {e['quasi-steady']:.3f} | "
+            lines.append(f"| {r.loop.label} | {coef} | {e['dynamic-stall' + ON_SUPPLIED_POLAR]:.3f} / "
+                         f"{e['quasi-steady' + ON_SUPPLIED_POLAR]:.3f} | {e['dynamic-stall']:.3f} / {e['quasi-steady']:.3f} | "
                          f"{TARGET[coef]:g} |")
     return lines + [""]
 
@@ -403,8 +403,9 @@ def figure(results, path, columns: int = 1):
             ax.grid(alpha=0.3)
     for ax in axes.ravel()[len(results) * 3:]:
         ax.axis("off")
-    first_with_test_polar = next((n for n, r in enumerate(results) if len(r.curves) > 2), 0)
-    for n in {0, first_with_test_polar}:
+    with_supplied = (n for n, r in enumerate(results) if any(ON_SUPPLIED_POLAR in m for m in r.curves))
+    first_with_supplied = next(with_supplied, 0)
+    for n in {0, first_with_supplied}:
         axes[n // columns, 3 * (n % columns)].legend(fontsize=6)
     for ax in axes[-1]:
         ax.set_xlabel("alpha [deg]", fontsize=7)
