@@ -221,8 +221,7 @@ def test_repeated_frames_differ_by_more_than_the_model_does_over_their_k(results
     for g in groups:
         for coef in beyond:
             rep = sl.repeatability(g, coef)
-            own = np.array([by_key[lp.key].curves["dynamic-stall"][coef] for lp in g])
-            spread = np.sqrt(np.mean((own[:, None] - own[None]) ** 2, axis=-1)).max()
+            spread = sl.pairwise_rms([by_key[lp.key].curves["dynamic-stall"][coef] for lp in g]).max()
             assert spread < 0.1 * np.max(rep.pairwise), (g[0].key, coef, spread)
             beyond[coef] += rep.bound > sl.TARGET[coef]
     assert len(groups) == 3 and beyond == {"cl": 2, "cd": 3}, beyond

@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import math
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import lru_cache
 from importlib import resources
 
@@ -150,6 +150,17 @@ def is_deep(loop: Loop) -> bool:
     return loop.alpha_max_deg >= static_stall_deg(polars_for(loop.section, loop.reynolds)) + DEEP_MARGIN_DEG
 
 
+def phase_grid(steps: int = STEPS) -> np.ndarray:
+    """The phases 2 pi n / steps of one sampled cycle."""
+    return 2 * np.pi * np.arange(steps) / steps
+
+
+def pairwise_rms(curves) -> np.ndarray:
+    """rms of curve i - curve j over their common samples, for every pair (curves along axis 0)."""
+    curves = np.asarray(curves)
+    return np.sqrt(np.mean((curves[:, None] - curves[None]) ** 2, axis=-1))
+
+
 def pitch_motion(loops, steps: int = STEPS):
     """Pure pitch about c/4 at U = 1 m/s, c = 1 m, one cycle per loop (cases along axis 0)."""
     from .kinematics import MotionParameters, sample_motion
@@ -180,7 +191,7 @@ def simulate_loops(loops, model: str, steps: int = STEPS, polars=polars_for) -> 
         setup = Setup(density=1.0, viscosity=1.0 / key[1], chord=1.0, span=1.0, pivot=0.25, options=options)
         h = models.get_model(model)(setup, pitch_motion([loops[i] for i in idx], steps), polars(*key))
         for j, i in enumerate(idx):
-            out[i] = {"phase": 2 * np.pi * np.arange(steps) / steps, "alpha": h.alpha[j],
+            out[i] = {"phase": phase_grid(steps), "alpha": h.alpha[j],
                       **{c: getattr(h, c)[j] for c in COEFFICIENTS}}
     return out
 
@@ -216,7 +227,7 @@ def on_phase_grid(loop: Loop, coef: str, steps: int = STEPS) -> np.ndarray:
     phase, value = loop.measured[coef]
     phase = np.mod(phase, 2 * np.pi)
     order = np.argsort(phase)
-    return np.interp(2 * np.pi * np.arange(steps) / steps, phase[order], value[order], period=2 * np.pi)
+    return np.interp(phase_grid(steps), phase[order], value[order], period=2 * np.pi)
 
 
 @dataclass(frozen=True)
@@ -240,15 +251,10 @@ class Repeatability:
 
 def repeatability(frames, coef: str, steps: int = STEPS) -> Repeatability:
     grid = np.array([on_phase_grid(lp, coef, steps) for lp in frames])
-    pairwise = np.sqrt(np.mean((grid[:, None, :] - grid[None, :, :]) ** 2, axis=-1))
-    mean_curve = {"phase": 2 * np.pi * np.arange(steps) / steps, coef: grid.mean(axis=0)}
-    about_mean = np.array([rms_errors(_only(lp, coef), mean_curve)[coef] for lp in frames])
-    return Repeatability(tuple(frames), coef, pairwise, about_mean)
-
-
-def _only(loop: Loop, coef: str) -> Loop:
-    return Loop(loop.key, loop.section, loop.reynolds, loop.mean_deg, loop.amplitude_deg, loop.k, loop.source,
-                {coef: loop.measured[coef]})
+    mean_curve = {"phase": phase_grid(steps), coef: grid.mean(axis=0)}
+    about_mean = np.array([rms_errors(replace(lp, measured={coef: lp.measured[coef]}), mean_curve)[coef]
+                           for lp in frames])
+    return Repeatability(tuple(frames), coef, pairwise_rms(grid), about_mean)
 
 
 @dataclass
@@ -363,8 +369,8 @@ def repeatability_lines(results, model: str = "dynamic-stall") -> list[str]:
         deep = by_key[g[0].key].deep
         for coef in (c for c in COEFFICIENTS if all(c in lp.measured for lp in g)):
             rep = repeatability(g, coef)
-            own = np.array([by_key[lp.key].curves[model][coef] for lp in g])
-            spread = float(np.sqrt(np.mean((own[:, None] - own[None]) ** 2, axis=-1)).max())
+            own = [by_key[lp.key].curves[model][coef] for lp in g]
+            spread = float(pairwise_rms(own).max())
             cells = (", ".join(lp.label.rsplit("= ", 1)[-1] for lp in g), "yes" if deep else "no", coef,
                      f"{np.max(rep.pairwise):.3f}", f"{rep.bound:.3f} ({TARGET[coef]:g})",
                      " / ".join(f"{x:.3f}" for x in rep.about_mean),

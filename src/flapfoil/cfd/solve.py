@@ -133,15 +133,16 @@ def _restartable(case: Path):
     case (and of each processor folder) its value is reset to zero; the boundary condition
     recomputes it from constant/boundaryData at the first step."""
     for folder in [case, *case.glob("processor*")]:
-        times = [p for p in folder.iterdir() if (p / "pointDisplacement").exists() and p.name != "0"]
-        if times:
-            latest = max(times, key=lambda p: float(p.name)) / "pointDisplacement"
-            latest.write_text(_MAPPED_VALUE.sub(r"\1uniform (0 0 0);", latest.read_text()))
+        latest = _latest_time_folder(folder, "pointDisplacement")
+        if latest is not None and latest.name != "0":
+            field = latest / "pointDisplacement"
+            field.write_text(_MAPPED_VALUE.sub(r"\1uniform (0 0 0);", field.read_text()))
 
 
-def _latest_time(folder: Path) -> float:
-    """The latest time a (serial or processor) case folder holds fields for."""
-    return max(t for p in folder.iterdir() if (t := _time_of(p)) is not None and (p / "U").exists())
+def _latest_time_folder(folder: Path, field: str) -> Path | None:
+    """The latest time folder of a (serial or processor) case folder that holds `field`."""
+    times = [(t, p) for p in folder.iterdir() if (t := _time_of(p)) is not None and (p / field).exists()]
+    return max(times)[1] if times else None
 
 
 def _time_of(path: Path) -> float | None:
@@ -159,7 +160,7 @@ def _drop_superseded_forces(case: Path):
     if not forces.exists():
         return
     ranks = sorted(case.glob("processor*"))
-    start = _latest_time(ranks[0] if ranks else case)
+    start = _time_of(_latest_time_folder(ranks[0] if ranks else case, "U"))
     for run in forces.iterdir():
         began = _time_of(run)
         if began is not None and began >= start:
