@@ -88,8 +88,10 @@ def test_missing_openfoam_is_exit_2_with_the_install_line(tmp_path):
 
 
 def test_missing_gmsh_is_exit_2_with_the_install_line(tmp_path):
-    """A gmsh that cannot load (not installed, or its system libraries missing)."""
-    (tmp_path / "gmsh.py").write_text("raise OSError('libGLU.so.1: cannot open shared object file')\n")
+    """A gmsh that cannot load (not installed, or its system libraries missing), slowly: both
+    foils' threads import it at once, and neither may see it half-initialised."""
+    (tmp_path / "gmsh.py").write_text("import time\ntime.sleep(0.3)\n"
+                                      "raise OSError('libGLU.so.1: cannot open shared object file')\n")
     env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(tmp_path), os.environ.get("PYTHONPATH", "")])}
     code, _, err = run_subprocess(["run", "--model", "cfd", "--json"], env=env)
     assert code == 2 and mesh.GMSH_INSTALL in err and err.strip().count("\n") == 0

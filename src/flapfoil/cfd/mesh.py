@@ -20,16 +20,19 @@ from .geometry import Surface, surface, to_body
 
 #: gmsh keeps one global model per process: concurrent runs (threads) mesh one at a time.
 _GMSH = threading.Lock()
+#: Two threads importing a module that fails to load can see it half-initialised: one at a time.
+_IMPORT = threading.Lock()
 GMSH_INSTALL = ("pip install 'flapfoil[cfd]' (the gmsh wheel needs the system libraries "
                 "libglu1-mesa libxcursor1 libxft2 libxinerama1)")
 
 
 def gmsh_module():
     """The gmsh Python API; InputError (exit 2) with the install line when it cannot load."""
-    try:
-        import gmsh
-    except (ImportError, OSError) as err:
-        raise InputError(f"simulation.model: 'cfd' needs gmsh ({err}); install it with: {GMSH_INSTALL}") from None
+    with _IMPORT:
+        try:
+            import gmsh
+        except (ImportError, OSError) as err:
+            raise InputError(f"simulation.model: 'cfd' needs gmsh ({err}); install it with: {GMSH_INSTALL}") from None
     return gmsh
 
 
