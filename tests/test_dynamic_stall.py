@@ -64,12 +64,21 @@ def test_large_amplitude_loop_grows_with_pitch_rate(paper_polars):
     assert np.all(np.isfinite(h.thrust))
 
 
+ONSETS = ("pressure", "lagged-angle")
+
+
+def with_onset(onset):
+    return replace(SETUP, options=dynamic_stall.DynamicStallTable(onset=onset))
+
+
+@pytest.mark.parametrize("onset", ONSETS)
 @pytest.mark.parametrize("foil", ["symmetric", "morphing"])
-def test_tends_to_quasi_steady_as_k_goes_to_zero(paper_polars, foil):
+def test_tends_to_quasi_steady_as_k_goes_to_zero(paper_polars, foil, onset):
     # Same alpha(phase) (St, theta0 fixed) with h0/c growing: k = pi St / (2 h0/c) -> 0.
     errors = []
     for hc in (0.75, 7.5, 75.0):
-        case = case_from_dict({"motion": {"heave_over_chord": hc}, "simulation": {"steps_per_cycle": 512}})
+        case = case_from_dict({"motion": {"heave_over_chord": hc}, "simulation": {"steps_per_cycle": 512},
+                               "dynamic_stall": {"onset": onset}})
         d = derive(case)
         ct = [simulate_foil(case, foil, paper_polars, m, d) for m in ("quasi-steady", "dynamic-stall")]
         t_qs, t_ds = (np.mean(h.thrust[..., h.measured]) for h in ct)
@@ -77,8 +86,9 @@ def test_tends_to_quasi_steady_as_k_goes_to_zero(paper_polars, foil):
     assert errors[2] < 0.02 and errors[2] < errors[1] < errors[0], errors
 
 
-def test_cl_tends_to_static_polar_pointwise(paper_polars):
-    h = dynamic_stall.simulate(SETUP, pitch_oscillation([1e-4], 10.0, 8.0), paper_polars)
+@pytest.mark.parametrize("onset", ONSETS)
+def test_cl_tends_to_static_polar_pointwise(paper_polars, onset):
+    h = dynamic_stall.simulate(with_onset(onset), pitch_oscillation([1e-4], 10.0, 8.0), paper_polars)
     static = paper_polars(h.alpha, 0.0).cl
     assert np.max(np.abs(h.cl - static)) < 2e-3
 
@@ -98,8 +108,9 @@ def test_symmetric_foil_zero_mean_vertical_force(paper_polars):
         assert abs(np.mean(h.vertical[..., w])) < tol * np.max(np.abs(h.vertical[..., w]))
 
 
+@pytest.mark.parametrize("onset", ONSETS)
 @pytest.mark.parametrize("schedule", ["none", "sign-pitch", "finite-rate"])
-def test_mirror_invariance(paper_polars, schedule):
+def test_mirror_invariance(paper_polars, schedule, onset):
     d = derive(Case())
     base = dict(speed=0.1, frequency=d.frequency_hz, heave_amplitude=d.heave_amplitude,
                 schedule=schedule, transition_time=0.5)
@@ -109,7 +120,7 @@ def test_mirror_invariance(paper_polars, schedule):
                                     camber_scale=-1.0 if schedule == "finite-rate" else 1.0, **base)
     ma, mb = (kinematics.sample_motion(p, 256, 2, 1) for p in (a, b))
     np.testing.assert_allclose(mb.delta, -ma.delta, atol=1e-12)
-    ha, hb = (dynamic_stall.simulate(SETUP, m, paper_polars) for m in (ma, mb))
+    ha, hb = (dynamic_stall.simulate(with_onset(onset), m, paper_polars) for m in (ma, mb))
     scale = np.max(np.abs(ha.vertical))
     np.testing.assert_allclose(hb.thrust, ha.thrust, atol=1e-9 * scale)
     np.testing.assert_allclose(hb.vertical, -ha.vertical, atol=1e-9 * scale)
@@ -187,6 +198,8 @@ def test_options_table_and_errors(paper_polars):
     assert np.all(h.parts["thrust_vortex"] == 0)
     with pytest.raises(InputError, match="t_q: unknown key"):
         case_from_dict({"dynamic_stall": {"t_q": 1.0}})
+    with pytest.raises(InputError, match="dynamic_stall.onset: Input should be 'pressure' or 'lagged-angle'"):
+        case_from_dict({"dynamic_stall": {"onset": "early"}})
     bad = case_from_dict({"simulation": {"reynolds": "instantaneous"}})
     with pytest.raises(InputError, match="simulation.reynolds"):
         simulate_foil(bad, "morphing", paper_polars, "dynamic-stall", derive(bad))
@@ -230,3 +243,28 @@ def test_naca6412_at_re_1e4_negative_stall_threshold(paper_polars):
     a = np.radians(np.linspace(-10.0, 0.0, 41))   # the dip region: never past the criterion
     cn_potential = c.cn_alpha * (a - c.alpha0)
     assert np.all(cn_potential > c.cn2)
+
+
+def test_lagged_angle_onset_separates_at_static_stall_when_slow_and_later_when_fast():
+    """Sheng et al.'s criterion: alpha' (lag T_alpha) past a_ss + 3.6 deg once the reduced pitch
+    rate passes r0 = 0.01; in slow motion both criteria separate the leading edge at the static
+    stall (NACA 0012, Re 4e6: 19 deg), at k = 0.1 (r up to 0.017) the lagged-angle one later."""
+    from flapfoil import stall_loops
+
+    polars = stall_loops.polars_for("NACA0012", 4e6)
+    a_ss = stall_loops.static_stall_deg(polars)
+    setup = Setup(density=1.0, viscosity=1 / 4e6, chord=1.0, span=1.0, pivot=0.25)
+    loop = stall_loops.load_loops()[0]
+
+    def first_separation_deg(k, onset):
+        m = stall_loops.pitch_motion([replace(loop, k=k, mean_deg=15.0, amplitude_deg=10.0)], 4096)
+        out = dynamic_stall.stall_loads(setup, m, polars, dynamic_stall.DynamicStallTable(onset=onset))
+        separated = out["tau_vortex"][0] > 0
+        begins = np.flatnonzero(separated & ~np.roll(separated, 1))
+        assert begins.size == 1
+        return np.degrees(m.alpha[0, begins[0]])
+
+    for onset in ONSETS:
+        assert first_separation_deg(1e-4, onset) == pytest.approx(a_ss, abs=0.1)
+    pressure, lagged = (first_separation_deg(0.1, onset) for onset in ONSETS)
+    assert a_ss + 3.6 < lagged and pressure < lagged - 1.0, (pressure, lagged)

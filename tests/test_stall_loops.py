@@ -246,3 +246,23 @@ def test_the_supplied_polar_separates_the_polar_error_from_the_model_error(resul
     a = np.radians(np.arange(0.0, 24.5, 0.5))
     cl = pol(a, np.zeros_like(a)).cl
     assert np.degrees(a[np.argmax(cl)]) == pytest.approx(14.0) and cl.max() == pytest.approx(1.2653, abs=1e-4)
+
+
+def test_the_lagged_angle_onset_wins_on_the_supplied_polar_and_the_default_on_neuralfoil(results, deep):
+    """Sheng et al.'s lagged-angle onset on the NACA 0015 loops' own static table: every rms below
+    the pressure onset's and quasi-steady's on that table (measured Cl 0.213 / 0.282, Cd 0.067 /
+    0.112, Cm 0.060 / 0.068 against 0.279 / 0.356, 0.112 / 0.150, 0.064 / 0.082). On NeuralFoil's
+    polars, which stall later than these experiments, the default pressure onset is the better one
+    over the deep loops in Cd and Cm (mean 0.252, 0.089 against 0.303, 0.113): docs/dynamic_stall.md."""
+    on = sl.ON_SUPPLIED_POLAR
+    rows = [r for r in results if sl.LAGGED_ANGLE + on in r.rms]
+    assert len(rows) == 2
+    for r in rows:
+        e = r.rms
+        for coef in sl.COEFFICIENTS:
+            assert e[sl.LAGGED_ANGLE + on][coef] < min(e["dynamic-stall" + on][coef], e["quasi-steady" + on][coef])
+        for coef in ("cl", "cd"):
+            assert e[sl.LAGGED_ANGLE + on][coef] < 0.85 * e["dynamic-stall" + on][coef], (r.loop.key, coef)
+    for coef in ("cd", "cm"):
+        mean = {m: np.mean([r.rms[m][coef] for r in deep if coef in r.rms[m]]) for m in ("dynamic-stall", sl.LAGGED_ANGLE)}
+        assert mean["dynamic-stall"] < 0.9 * mean[sl.LAGGED_ANGLE], (coef, mean)

@@ -35,10 +35,14 @@ TARGET = {"cl": 0.2, "cd": 0.08, "cm": 0.06}   # rms targets on the deep-stall l
 STEPS = 720
 SUPPLIED_POLARS = {"NACA0015": "openfast_UA_NACA0015_static_polar.csv"}   # static tables the tests came with
 ON_SUPPLIED_POLAR = " on the supplied polar"
-SHORT = {"dynamic-stall": "DS", "quasi-steady": "QS", "dynamic-stall" + ON_SUPPLIED_POLAR: "DS*",
-         "quasi-steady" + ON_SUPPLIED_POLAR: "QS*"}
+LAGGED_ANGLE = "dynamic-stall, lagged-angle onset"
+#: What each loop is run through: name -> (registered model, its case-table options).
+RUNS = {"dynamic-stall": ("dynamic-stall", {}), "quasi-steady": ("quasi-steady", {}),
+        LAGGED_ANGLE: ("dynamic-stall", {"onset": "lagged-angle"})}
+SHORT = {"dynamic-stall": "DS", "quasi-steady": "QS", LAGGED_ANGLE: "DSa"}
+SHORT.update({name + ON_SUPPLIED_POLAR: short + "*" for name, short in SHORT.items()})
 STYLES = (("dynamic-stall", "r-"), ("quasi-steady", "b--"), ("dynamic-stall" + ON_SUPPLIED_POLAR, "g-"),
-          ("quasi-steady" + ON_SUPPLIED_POLAR, "c--"))
+          ("quasi-steady" + ON_SUPPLIED_POLAR, "c--"), (LAGGED_ANGLE + ON_SUPPLIED_POLAR, "m-"))
 
 
 @dataclass(frozen=True)
@@ -173,21 +177,20 @@ def pitch_motion(loops, steps: int = STEPS):
     return sample_motion(p, steps, cycles=1)
 
 
-def simulate_loops(loops, model: str, steps: int = STEPS, polars=polars_for) -> list:
+def simulate_loops(loops, model: str, steps: int = STEPS, polars=polars_for, options: dict | None = None) -> list:
     """History of each loop (one cycle, phase 2 pi n / steps) through a registered model on
-    polars(section, reynolds)."""
+    polars(section, reynolds), with `options` in its case table."""
     from . import models
     from .case import Setup
 
     out: list = [None] * len(loops)
+    table = models.options_table(model)
+    if table:
+        from .extensions import TABLES
+
+        options = TABLES[table](**(options or {}))
     for key in sorted({(lp.section, lp.reynolds) for lp in loops}):
         idx = [i for i, lp in enumerate(loops) if (lp.section, lp.reynolds) == key]
-        table = models.options_table(model)
-        options = None
-        if table:
-            from .extensions import TABLES
-
-            options = TABLES[table]()
         setup = Setup(density=1.0, viscosity=1.0 / key[1], chord=1.0, span=1.0, pivot=0.25, options=options)
         h = models.get_model(model)(setup, pitch_motion([loops[i] for i in idx], steps), polars(*key))
         for j, i in enumerate(idx):
@@ -265,18 +268,19 @@ class LoopResult:
     rms: dict         # model name -> {coef: rms}
 
 
-def compare(model_names=("dynamic-stall", "quasi-steady"), steps: int = STEPS) -> list[LoopResult]:
-    """Every packaged loop through each model, with the rms errors; loops with a supplied static polar
-    (SUPPLIED_POLARS) also on it, under the model's name + ON_SUPPLIED_POLAR."""
+def compare(runs=tuple(RUNS), steps: int = STEPS) -> list[LoopResult]:
+    """Every packaged loop through each of `runs` (names of RUNS), with the rms errors; loops with a
+    supplied static polar (SUPPLIED_POLARS) also on it, under the run's name + ON_SUPPLIED_POLAR."""
     loops = load_loops()
     results = []
-    curves = {m: simulate_loops(loops, m, steps) for m in model_names}
+    curves = {m: simulate_loops(loops, RUNS[m][0], steps, options=RUNS[m][1]) for m in runs}
     with_table = [lp for lp in loops if lp.section in SUPPLIED_POLARS]
-    on_table = {m: dict(zip((lp.key for lp in with_table), simulate_loops(with_table, m, steps, supplied_polars_for)))
-                for m in model_names}
+    on_table = {m: dict(zip((lp.key for lp in with_table),
+                            simulate_loops(with_table, RUNS[m][0], steps, supplied_polars_for, RUNS[m][1])))
+                for m in runs}
     for i, lp in enumerate(loops):
-        c = {m: curves[m][i] for m in model_names}
-        c.update({m + ON_SUPPLIED_POLAR: on_table[m][lp.key] for m in model_names if lp.key in on_table[m]})
+        c = {m: curves[m][i] for m in runs}
+        c.update({m + ON_SUPPLIED_POLAR: on_table[m][lp.key] for m in runs if lp.key in on_table[m]})
         results.append(LoopResult(lp, is_deep(lp), c, {m: rms_errors(lp, cu) for m, cu in c.items()}))
     return results
 
@@ -331,22 +335,31 @@ def report_lines(results, figure_name: str) -> list[str]:
 
 
 def supplied_polar_lines(results) -> list[str]:
-    """Markdown: the loops that came with a static table (SUPPLIED_POLARS), both models on it against
-    both on NeuralFoil's polar."""
+    """Markdown: the loops that came with a static table (SUPPLIED_POLARS), every run of RUNS on it
+    against the same on NeuralFoil's polar, and each run's mean rms over the deep loops."""
     rows = [r for r in results if "dynamic-stall" + ON_SUPPLIED_POLAR in r.rms]
     if not rows:
         return []
+    runs = [m for m in RUNS if m in rows[0].rms]
+    shorts = lambda suffix: " / ".join(SHORT[m + suffix] for m in runs)  # noqa: E731
     lines = ["### On the static polar supplied with the loops", "",
              "The NACA 0015 loops came with the static table that OpenFAST's UA tests run them on (`"
              + "`, `".join(SUPPLIED_POLARS.values()) + "`; second-hand, origin not stated). The same models on it",
-             "(DS*, QS*) against NeuralFoil's polar (DS, QS) separate the model's error from the polar's.", "",
-             "| loop | coefficient | DS* / QS* (supplied polar) | DS / QS (NeuralFoil) | target |", "|---|---|---|---|---|"]
+             f"({shorts(ON_SUPPLIED_POLAR)}) against NeuralFoil's polar ({shorts('')}) separate the model's error from "
+             f"the polar's; {SHORT[LAGGED_ANGLE]}: dynamic stall with Sheng et al.'s lagged-angle onset "
+             "(`[dynamic_stall] onset = \"lagged-angle\"`).", "",
+             f"| loop | coefficient | {shorts(ON_SUPPLIED_POLAR)} (supplied polar) | {shorts('')} (NeuralFoil) | target |",
+             "|---|---|---|---|---|"]
     for r in rows:
         for coef in (c for c in COEFFICIENTS if c in r.loop.measured):
-            e = {m: r.rms[m][coef] for m in r.rms}
-            lines.append(f"| {r.loop.label} | {coef} | {e['dynamic-stall' + ON_SUPPLIED_POLAR]:.3f} / "
-                         f"{e['quasi-steady' + ON_SUPPLIED_POLAR]:.3f} | {e['dynamic-stall']:.3f} / {e['quasi-steady']:.3f} | "
-                         f"{TARGET[coef]:g} |")
+            cells = [" / ".join(f"{r.rms[m + suffix][coef]:.3f}" for m in runs) for suffix in (ON_SUPPLIED_POLAR, "")]
+            lines.append(f"| {r.loop.label} | {coef} | {cells[0]} | {cells[1]} | {TARGET[coef]:g} |")
+    deep = [r for r in results if r.deep]
+    lines += ["", "| run | mean rms over the deep loops on NeuralFoil's polars (" + ", ".join(COEFFICIENTS) + ") |",
+              "|---|---|"]
+    for m in (m for m in RUNS if m in deep[0].rms):
+        means = [np.mean([r.rms[m][c] for r in deep if c in r.rms[m]]) for c in COEFFICIENTS]
+        lines.append(f"| {m} ({SHORT[m]}) | " + " / ".join(f"{x:.3f}" for x in means) + " |")
     return lines + [""]
 
 
@@ -381,15 +394,16 @@ def repeatability_lines(results, model: str = "dynamic-stall") -> list[str]:
 
 
 def figure(results, path, columns: int = 1):
-    """Loops against alpha: measured points, dynamic stall (red), quasi-steady (blue dashed);
-    one row of (Cl, Cd, Cm) per loop, `columns` loops side by side."""
+    """Loops against alpha: measured points and the runs of STYLES (dynamic stall red, quasi-steady
+    blue dashed; on a supplied polar green, cyan dashed, lagged-angle onset magenta), rms of each in
+    the titles; one row of (Cl, Cd, Cm) per loop, `columns` loops side by side."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     rows = -(-len(results) // columns)
-    fig, axes = plt.subplots(rows, 3 * columns, figsize=(3.4 * 3 * columns, 2.1 * rows), squeeze=False)
+    fig, axes = plt.subplots(rows, 3 * columns, figsize=(3.4 * 3 * columns, 2.3 * rows), squeeze=False)
     for n, r in enumerate(results):
         for j, coef in enumerate(COEFFICIENTS):
             ax = axes[n // columns, 3 * (n % columns) + j]
@@ -402,9 +416,10 @@ def figure(results, path, columns: int = 1):
                 cu = r.curves[model]
                 closed = np.append(np.arange(cu["phase"].size), 0)
                 ax.plot(np.degrees(cu["alpha"][closed]), cu[coef][closed], style, lw=1, label=model)
-            rms = "  ".join(f"{SHORT.get(m, m)} {r.rms[m][coef]:.3f}" for m in r.rms) if measured else "not measured"
-            ax.set_title((f"{r.loop.label}{' (deep)' if r.deep else ''}\n" if j == 0 else "\n")
-                         + f"{coef}: rms {rms}", fontsize=7, loc="left")
+            shown = [f"{SHORT[m]} {r.rms[m][coef]:.3f}" for m, _ in STYLES if m in r.rms] if measured else []
+            rms = "\n".join("  ".join(shown[i:i + 3]) for i in range(0, len(shown), 3)) or "not measured"
+            ax.set_title((f"{r.loop.label}{' (deep)' if r.deep else ''}\n" if j == 0 else "")
+                         + f"{coef} rms: {rms}", fontsize=7, loc="left")
             ax.tick_params(labelsize=6)
             ax.grid(alpha=0.3)
     for ax in axes.ravel()[len(results) * 3:]:

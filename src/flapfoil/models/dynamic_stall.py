@@ -16,7 +16,10 @@ Trailing-edge separation (Kirchhoff, f fitted from the static polar, flapfoil.st
 2 T_f reattaching, 4 T_f reattaching with a shed vortex near the trailing edge; phi =
 f''^(D_f (|C_N'| - Cn1) + f'' - f(alpha)) while the leading edge is separated, else 1.
 Leading-edge vortex: separated while C_N' > Cn1 or < Cn2; tau_v counts half chords since then
-(a new vortex starts after T_vl + 2 (1 - f'')/St);
+(a new vortex starts after T_vl + 2 (1 - f'')/St). With onset = "lagged-angle" (Sheng, Galbraith
+& Coton 2008, J. Sol. Energy Eng. 130, 031013) the lagged angle alpha' = alpha - D_alpha (lag
+T_alpha) takes C_N''s place: f' = f(alpha'), separated while |alpha' - a0| > a_ss + onset_delay
+min(|d alpha/ds| / r0, 1);
     C_V = C_N^C (1 - K(f'')),  C_N^v_n = C_N^v_{n-1} e^{-ds/T_v} + [dC_V e^{-ds/(2 T_v)} while fed]
     C_M^v = -x_cp (1 - cos(pi min(tau_v/T_vl, 1))) C_N^v
 Loads: Cl = C_N cos(alpha) + C_C sin(alpha), Cd = C_N sin(alpha) - C_C cos(alpha) with the
@@ -27,6 +30,8 @@ the first cycle.
 """
 
 from __future__ import annotations
+
+from typing import Literal
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
@@ -58,6 +63,15 @@ class DynamicStallTable(BaseModel):
                                        "(mirrored for delta <= 0; both sides of delta = 0)")
     cn2_override: float | None = Field(None, lt=0, ge=-5, description="critical C_N, negative stall of delta > 0 "
                                        "(mirrored for delta < 0)")
+    onset: Literal["pressure", "lagged-angle"] = Field(
+        "pressure", description="leading-edge separation criterion: the lagged normal force C_N' > Cn1 (L&B 1989) "
+        "or the lagged angle past a rate-dependent critical angle (Sheng, Galbraith & Coton 2008, low Mach)")
+    t_alpha: float = Field(6.3, gt=0, le=100, description="angle lag T_alpha of the lagged-angle onset, half chords "
+                           "(Sheng et al. 2008)")
+    r0: float = Field(0.01, gt=0, le=1, description="reduced pitch rate above which the lagged-angle onset's critical "
+                      "angle is a_ss + onset_delay_deg (Sheng et al. 2008)")
+    onset_delay_deg: float = Field(3.6, ge=0, le=20, description="alpha_ds0 - a_ss of the lagged-angle onset, deg "
+                                   "(Sheng et al. 2008 NACA 0012)")
 
 
 SCALARS = ("alpha0", "cn_alpha", "alpha1_pos", "s1_pos", "s2_pos", "alpha1_neg", "s1_neg", "s2_neg",
@@ -100,7 +114,7 @@ def stall_loads(setup, motion, polars, o: DynamicStallTable) -> dict[str, np.nda
     kernel(flat(alpha), flat(alpha34), flat(ds), flat(motion.delta), steps, np.ascontiguousarray(table),
            float(delta_levels[0]), 1.0 / float(delta_levels[1] - delta_levels[0]), stack, levels(log_re),
            *polars.grid, o.a1, o.a2, o.b1, o.b2, o.t_p, o.t_f, o.t_v, o.t_vl, o.eta, o.d_f, o.strouhal,
-           o.x_cp_vortex, o.vortex, out)
+           o.x_cp_vortex, o.vortex, o.onset == "lagged-angle", o.t_alpha, o.r0, np.radians(o.onset_delay_deg), out)
     return {name: out[k].reshape(shape) for k, name in enumerate(OUTPUTS)}
 
 

@@ -43,10 +43,10 @@ def _xcp(f, k):
 
 
 @numba.njit(inline="always")
-def _collapse(cnp, f, lag, k, d_f):
-    """Suction collapse f^(D_f (|C_N'| - Cn1) + lag) while C_N' is past the critical value
-    (L&B 1989; lag = f'' - f(alpha)), else 1."""
-    excess = cnp - k[8] if cnp > 0.0 else k[9] - cnp
+def _collapse(crit, f, lag, k, d_f):
+    """Suction collapse f^(D_f (|crit| - Cn1) + lag) while the onset measure crit (C_N' in L&B) is
+    past the critical value (L&B 1989; lag = f'' - f(alpha)), else 1."""
+    excess = crit - k[8] if crit > 0.0 else k[9] - crit
     if excess <= 0.0:
         return 1.0
     return min(max(f, 1e-6) ** (d_f * excess + lag), 1.0)
@@ -70,12 +70,13 @@ def _lag(y, du, ds, tau):
 
 
 @numba.njit(inline="always")
-def _stall_step(s, cnc, cnp, ds, k, t_f, t_v, t_vl, strouhal, vortex):
+def _stall_step(s, cnc, crit, x_lag, ds, k, t_f, t_v, t_vl, strouhal, vortex):
     """One step of the separation and vortex states s (in place); returns (f'', tau_v, C_N^v,
-    separated). s = [D_f, f'_prev, f''_prev, C_N^v, tau_v, C_V_prev]."""
-    separated = cnp > k[8] or cnp < k[9]
+    separated). The leading edge is separated while crit > Cn1 or crit < Cn2; f' = f(x_lag).
+    s = [D_f, f'_prev, f''_prev, C_N^v, tau_v, C_V_prev]."""
+    separated = crit > k[8] or crit < k[9]
     tau = s[4]
-    f1 = _f_side(cnp / k[1], k)
+    f1 = _f_side(x_lag, k)
     # reattachment is slower than separation (T_f x 2), slowest while the shed vortex is still
     # near the trailing edge (x 4) (L&B 1989)
     tf = t_f
@@ -113,11 +114,31 @@ def _periodic_lag(u, ds, steps, tau, amplitude, out):
         out[i] += y
 
 
+@numba.njit(inline="always")
+def _onset(alpha, ds, steps, ks, cnp, lagged_angle, t_alpha, r0, d_alpha_ds):
+    """(crit, x_lag) per sample: the leading edge separates while crit passes Cn1 (Cn2), and f' = f(x_lag).
+    L&B 1989: crit = C_N', x_lag = C_N' / C_N_alpha. Sheng, Galbraith & Coton 2008 (low Mach): the angle
+    lagged by t_alpha half chords, alpha' - a0 = x_lag, against the critical angle a_ss + d_alpha_ds
+    min(|r| / r0, 1), r = d alpha / ds the reduced pitch rate: crit = C_N_alpha (x_lag -+ that offset)."""
+    n_t = alpha.size
+    if not lagged_angle:
+        return cnp, cnp / ks[:, 1]
+    x_lag = alpha - ks[:, 0]
+    _periodic_lag(alpha, ds, steps, t_alpha, -1.0, x_lag)
+    crit = np.empty(n_t)
+    for i in range(n_t):
+        rate = abs(alpha[i] - alpha[i - 1 if i > 0 else steps - 1]) / ds[i]
+        offset = d_alpha_ds * min(rate / r0, 1.0)
+        crit[i] = ks[i, 1] * (x_lag[i] - offset if x_lag[i] > 0.0 else x_lag[i] + offset)
+    return crit, x_lag
+
+
 @numba.njit(parallel=True, cache=True)
 def kernel(alpha, alpha34, ds, delta, steps, table, lev0, inv_dl, stack, log_re, n_alpha, n_delta,
             alpha_deg0, inv_da, delta0, inv_dd, a1, a2, b1, b2, t_p, t_f, t_v, t_vl, eta, d_f, strouhal,
-            x_cp, vortex, out):
-    """All samples of all cases; out[k, case, i] in the order of models.dynamic_stall.OUTPUTS."""
+            x_cp, vortex, lagged_angle, t_alpha, r0, d_alpha_ds, out):
+    """All samples of all cases; out[k, case, i] in the order of models.dynamic_stall.OUTPUTS.
+    lagged_angle: Sheng et al.'s onset (t_alpha, r0, d_alpha_ds) instead of C_N' > Cn1."""
     n_cases, n_t = alpha.shape
     for c in numba.prange(n_cases):
         ks = np.empty((n_t, table.shape[1]))      # the section's constants at every sample
@@ -133,14 +154,15 @@ def kernel(alpha, alpha34, ds, delta, steps, table, lev0, inv_dl, stack, log_re,
         cnc = ks[:, 1] * eps_e
         cnp = cnc.copy()
         _periodic_lag(cnc, ds[c], steps, t_p, -1.0, cnp)
+        crit, x_lag = _onset(alpha[c], ds[c], steps, ks, cnp, lagged_angle, t_alpha, r0, d_alpha_ds)
         # stall states: repeat the first cycle until they come back to themselves
         s = np.zeros(6)
-        s[1] = s[2] = _f_side(cnp[0] / ks[0, 1], ks[0])
+        s[1] = s[2] = _f_side(x_lag[0], ks[0])
         s[5] = cnc[0] * (1.0 - _kirchhoff(s[2]))
         before = s.copy()
         for rep in range(MAX_WARM_CYCLES):
             for i in range(steps):
-                _stall_step(s, cnc[i], cnp[i], ds[c, i], ks[i], t_f, t_v, t_vl, strouhal, vortex)
+                _stall_step(s, cnc[i], crit[i], x_lag[i], ds[c, i], ks[i], t_f, t_v, t_vl, strouhal, vortex)
             change = np.max(np.abs(s - before))
             before[:] = s
             if change < WARM_TOLERANCE:
@@ -148,7 +170,7 @@ def kernel(alpha, alpha34, ds, delta, steps, table, lev0, inv_dl, stack, log_re,
         for i in range(n_t):
             k = ks[i]
             x_alpha = alpha[c, i] - k[0]
-            f2, tau, cnv, separated = _stall_step(s, cnc[i], cnp[i], ds[c, i], k, t_f, t_v, t_vl, strouhal, vortex)
+            f2, tau, cnv, separated = _stall_step(s, cnc[i], crit[i], x_lag[i], ds[c, i], k, t_f, t_v, t_vl, strouhal, vortex)
             ae = k[0] + eps_e[i]
             cl, cd, cm, trust = lookup(stack, log_re, n_alpha, n_delta, alpha_deg0, inv_da, delta0, inv_dd,
                                        ae, delta[c, i], 0.0)
@@ -158,7 +180,7 @@ def kernel(alpha, alpha34, ds, delta, steps, table, lev0, inv_dl, stack, log_re,
             cn_f = cn_st + cnc[i] * (_kirchhoff(f2) - _kirchhoff(f_st))
             # dynamic suction (lagged separation) over the static value; it collapses while the
             # leading edge is separated (L&B 1989)
-            phi = _collapse(cnp[i], f2, f2 - _f_side(x_alpha, k), k, d_f)
+            phi = _collapse(crit[i], f2, f2 - _f_side(x_alpha, k), k, d_f)
             cc_f = cc_st + eta * k[1] * eps_e[i] ** 2 * (math.sqrt(f2) - math.sqrt(f_st)) * phi
             cm_f = cm + _xcp(f_st, k) * cn_st - _xcp(f2, k) * cn_f
             cp_v = x_cp * (1.0 - math.cos(math.pi * min(tau / t_vl, 1.0)))
