@@ -67,11 +67,11 @@ class DynamicStallTable(BaseModel):
         "pressure", description="leading-edge separation criterion: the lagged normal force C_N' > Cn1 (L&B 1989) "
         "or the lagged angle past a rate-dependent critical angle (Sheng, Galbraith & Coton 2008, low Mach)")
     t_alpha: float = Field(6.3, gt=0, le=100, description="angle lag T_alpha of the lagged-angle onset, half chords "
-                           "(Sheng et al. 2008)")
+                           "(Sheng et al. 2008, as in turbinesFoam)")
     r0: float = Field(0.01, gt=0, le=1, description="reduced pitch rate above which the lagged-angle onset's critical "
-                      "angle is a_ss + onset_delay_deg (Sheng et al. 2008)")
+                      "angle is a_ss + onset_delay_deg (Sheng et al. 2008, as in turbinesFoam)")
     onset_delay_deg: float = Field(3.6, ge=0, le=20, description="alpha_ds0 - a_ss of the lagged-angle onset, deg "
-                                   "(Sheng et al. 2008 NACA 0012)")
+                                   "(Sheng et al. 2008, as in turbinesFoam)")
 
 
 SCALARS = ("alpha0", "cn_alpha", "alpha1_pos", "s1_pos", "s2_pos", "alpha1_neg", "s1_neg", "s2_neg",
