@@ -179,16 +179,15 @@ def pitch_motion(loops, steps: int = STEPS):
 
 def simulate_loops(loops, model: str, steps: int = STEPS, polars=polars_for, options: dict | None = None) -> list:
     """History of each loop (one cycle, phase 2 pi n / steps) through a registered model on
-    polars(section, reynolds), with `options` in its case table."""
+    polars(section, reynolds), with `options` in its case table (a model without one takes none)."""
     from . import models
     from .case import Setup
 
+    from .extensions import TABLES
+
     out: list = [None] * len(loops)
     table = models.options_table(model)
-    if table:
-        from .extensions import TABLES
-
-        options = TABLES[table](**(options or {}))
+    options = TABLES[table](**(options or {})) if table else None
     for key in sorted({(lp.section, lp.reynolds) for lp in loops}):
         idx = [i for i, lp in enumerate(loops) if (lp.section, lp.reynolds) == key]
         setup = Setup(density=1.0, viscosity=1.0 / key[1], chord=1.0, span=1.0, pivot=0.25, options=options)
