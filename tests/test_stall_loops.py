@@ -248,7 +248,7 @@ def test_the_supplied_polar_separates_the_polar_error_from_the_model_error(resul
     assert np.degrees(a[np.argmax(cl)]) == pytest.approx(14.0) and cl.max() == pytest.approx(1.2653, abs=1e-4)
 
 
-def test_the_lagged_angle_onset_wins_on_the_supplied_polar_and_the_default_on_neuralfoil(results, deep):
+def test_the_lagged_angle_onset_wins_on_the_supplied_polar_and_the_default_on_neuralfoil(results):
     """Sheng et al.'s lagged-angle onset on the NACA 0015 loops' own static table: every rms below
     the pressure onset's and quasi-steady's on that table (measured Cl 0.213 / 0.282, Cd 0.067 /
     0.112, Cm 0.060 / 0.068 against 0.279 / 0.356, 0.112 / 0.150, 0.064 / 0.082). On NeuralFoil's
@@ -263,6 +263,9 @@ def test_the_lagged_angle_onset_wins_on_the_supplied_polar_and_the_default_on_ne
             assert e[sl.LAGGED_ANGLE + on][coef] < min(e["dynamic-stall" + on][coef], e["quasi-steady" + on][coef])
         for coef in ("cl", "cd"):
             assert e[sl.LAGGED_ANGLE + on][coef] < 0.85 * e["dynamic-stall" + on][coef], (r.loop.key, coef)
+    # the 15 +- 10 deg loop within the Cd and Cm targets on the table (0.067, 0.0598)
+    low = next(r for r in rows if r.loop.key == "naca0015_15_10").rms[sl.LAGGED_ANGLE + on]
+    assert low["cd"] <= sl.TARGET["cd"] and low["cm"] <= sl.TARGET["cm"], low
+    default, lagged = (sl.deep_mean_rms(results, m) for m in ("dynamic-stall", sl.LAGGED_ANGLE))
     for coef in ("cd", "cm"):
-        mean = {m: np.mean([r.rms[m][coef] for r in deep if coef in r.rms[m]]) for m in ("dynamic-stall", sl.LAGGED_ANGLE)}
-        assert mean["dynamic-stall"] < 0.9 * mean[sl.LAGGED_ANGLE], (coef, mean)
+        assert default[coef] < 0.9 * lagged[coef], (coef, default, lagged)

@@ -182,7 +182,6 @@ def simulate_loops(loops, model: str, steps: int = STEPS, polars=polars_for, opt
     polars(section, reynolds), with `options` in its case table (a model without one takes none)."""
     from . import models
     from .case import Setup
-
     from .extensions import TABLES
 
     out: list = [None] * len(loops)
@@ -284,6 +283,12 @@ def compare(runs=tuple(RUNS), steps: int = STEPS) -> list[LoopResult]:
     return results
 
 
+def deep_mean_rms(results, run: str) -> dict[str, float]:
+    """Mean rms of `run` over the deep-stall loops, per coefficient measured on any of them."""
+    deep = [r for r in results if r.deep and run in r.rms]
+    return {c: float(np.mean(v)) for c in COEFFICIENTS if (v := [r.rms[run][c] for r in deep if c in r.rms[run]])}
+
+
 def summary(results) -> dict:
     """Per coefficient over the deep-stall loops: worst rms of each model and how many loops meet
     the target."""
@@ -353,12 +358,11 @@ def supplied_polar_lines(results) -> list[str]:
         for coef in (c for c in COEFFICIENTS if c in r.loop.measured):
             cells = [" / ".join(f"{r.rms[m + suffix][coef]:.3f}" for m in runs) for suffix in (ON_SUPPLIED_POLAR, "")]
             lines.append(f"| {r.loop.label} | {coef} | {cells[0]} | {cells[1]} | {TARGET[coef]:g} |")
-    deep = [r for r in results if r.deep]
     lines += ["", "| run | mean rms over the deep loops on NeuralFoil's polars (" + ", ".join(COEFFICIENTS) + ") |",
               "|---|---|"]
-    for m in (m for m in RUNS if m in deep[0].rms):
-        means = [np.mean([r.rms[m][c] for r in deep if c in r.rms[m]]) for c in COEFFICIENTS]
-        lines.append(f"| {m} ({SHORT[m]}) | " + " / ".join(f"{x:.3f}" for x in means) + " |")
+    for m in runs:
+        lines.append(f"| {m} ({SHORT[m]}) | " + " / ".join(f"{x:.3f}" for x in deep_mean_rms(results, m).values())
+                     + " |")
     return lines + [""]
 
 
@@ -423,8 +427,7 @@ def figure(results, path, columns: int = 1):
             ax.grid(alpha=0.3)
     for ax in axes.ravel()[len(results) * 3:]:
         ax.axis("off")
-    with_supplied = (n for n, r in enumerate(results) if any(ON_SUPPLIED_POLAR in m for m in r.curves))
-    first_with_supplied = next(with_supplied, 0)
+    first_with_supplied = next((n for n, r in enumerate(results) if any(ON_SUPPLIED_POLAR in m for m in r.curves)), 0)
     for n in {0, first_with_supplied}:
         axes[n // columns, 3 * (n % columns)].legend(fontsize=6)
     for ax in axes[-1]:
