@@ -7,6 +7,7 @@ and a prescribed (planar-convected) wake, as the theories assume."""
 
 from __future__ import annotations
 
+import numba
 import numpy as np
 import pytest
 
@@ -359,16 +360,22 @@ def test_against_u2diif_teng1987():
 
 
 def test_parallel_velocity_sums_equal_serial():
-    # Above kernels.PARALLEL_WORK interactions the velocity sums run on threads, row chunks
-    # of the same serial kernel: the result is identical, whatever the thread count.
+    # Above kernels.PARALLEL_WORK interactions the velocity sums run as row slices on threads:
+    # the result is bitwise that of one call on all rows, whatever the thread count.
     rng = np.random.default_rng(2)
     b = geometry.body(FAMILY, 100, 1.0, 1 / 3, 0.0, 0.1, 0.0, 0.0, 0.0, 0.0)
     bx, by = np.ascontiguousarray(b.nodes.T)
     n = kernels.PARALLEL_WORK // 100 + 1
     wx, wy, wm = rng.uniform(-1, 10, n), rng.uniform(-2, 2, n), rng.normal(size=n)
     mu, sigma = rng.normal(size=100), rng.normal(size=100)
-    u, v = kernels.velocity(wx, wy, bx, by, mu, sigma, wx, wy, wm, 0.0025, 3.0)
     us, vs = np.zeros(n), np.zeros(n)
-    kernels._velocity_serial(wx, wy, bx, by, mu, sigma, wx, wy, wm, 0.0025, 3.0, True, us, vs)
-    np.testing.assert_array_equal(u, us)
-    np.testing.assert_array_equal(v, vs)
+    kernels._velocity_rows(wx, wy, bx, by, mu, sigma, wx, wy, wm, 0.0025, 3.0, True, us, vs)
+    threads, most = numba.get_num_threads(), numba.config.NUMBA_NUM_THREADS
+    try:
+        for count in sorted({1, min(2, most), most}):
+            numba.set_num_threads(count)
+            u, v = kernels.velocity(wx, wy, bx, by, mu, sigma, wx, wy, wm, 0.0025, 3.0)
+            np.testing.assert_array_equal(u, us)
+            np.testing.assert_array_equal(v, vs)
+    finally:
+        numba.set_num_threads(threads)

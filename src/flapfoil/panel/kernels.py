@@ -22,10 +22,13 @@ With FAR_RATIO = 1.5 and ORDER = 40 the bounds are 3e-7 Q / (2 pi r) and 5e-9 su
 
 from __future__ import annotations
 
+import functools
 import math
+from concurrent.futures import ThreadPoolExecutor
 
+import numba
 import numpy as np
-from numba import njit, prange
+from numba import njit
 
 TWO_PI = 2.0 * math.pi
 FAR_RATIO = 1.5
@@ -233,31 +236,35 @@ def _sets(bx, by, mu, sigma, wx, wy, wm, wall, has_wall):
     return vx, vy, g, cx, cy, radius, coef, 2 * wall - vy, -g, iby, icx, icy, iradius, icoef
 
 
-@njit(cache=True, error_model="numpy")
-def _velocity_serial(px, py, bx, by, mu, sigma, wx, wy, wm, core2, wall, has_wall, u, v):
+@njit(cache=True, error_model="numpy", nogil=True)
+def _velocity_rows(px, py, bx, by, mu, sigma, wx, wy, wm, core2, wall, has_wall, u, v):
     vx, vy, g, cx, cy, r, c, ivy, ig, iby, icx, icy, ir, ic = _sets(bx, by, mu, sigma, wx, wy, wm, wall, has_wall)
     _rows(0, px.size, px, py, vx, vy, g, core2, bx, by, sigma, cx, cy, r, c, u, v)
     if has_wall:
         _rows(0, px.size, px, py, vx, ivy, ig, core2, bx, iby, sigma, icx, icy, ir, ic, u, v)
 
 
-@njit(cache=True, error_model="numpy", parallel=True)
-def _velocity_parallel(px, py, bx, by, mu, sigma, wx, wy, wm, core2, wall, has_wall, u, v):
-    vx, vy, g, cx, cy, r, c, ivy, ig, iby, icx, icy, ir, ic = _sets(bx, by, mu, sigma, wx, wy, wm, wall, has_wall)
-    chunks = 64
-    for k in prange(chunks):
-        lo, hi = k * px.size // chunks, (k + 1) * px.size // chunks
-        _rows(lo, hi, px, py, vx, vy, g, core2, bx, by, sigma, cx, cy, r, c, u, v)
-        if has_wall:
-            _rows(lo, hi, px, py, vx, ivy, ig, core2, bx, iby, sigma, icx, icy, ir, ic, u, v)
+@functools.cache
+def _pool(threads: int) -> ThreadPoolExecutor:
+    return ThreadPoolExecutor(threads, thread_name_prefix="flapfoil-velocity")
 
 
 def velocity(px, py, bx, by, mu, sigma, wx, wy, wm, core2, wall=None):
     """Perturbation velocity (u, v) at points of a body (nodes bx, by; doublets mu as corner
     vortices, sources sigma: closed form near, multipole beyond FAR_RATIO radii) and its wake
     (nodes wx, wy, segment strengths wm) as blobs of core^2 = core2, and of their images
-    about y = wall. Parallel threads beyond PARALLEL_WORK interactions."""
+    about y = wall. Beyond PARALLEL_WORK interactions, row slices run on numba's thread count
+    of threads, each through the same compiled kernel: the sums are bitwise those of one call."""
     u, v = np.zeros(px.size), np.zeros(px.size)
-    run = _velocity_parallel if px.size * (mu.size + wm.size) > PARALLEL_WORK else _velocity_serial
-    run(px, py, bx, by, mu, sigma, wx, wy, wm, core2, 0.0 if wall is None else float(wall), wall is not None, u, v)
+    sources = (bx, by, mu, sigma, wx, wy, wm, core2, 0.0 if wall is None else float(wall), wall is not None)
+    threads = numba.get_num_threads()
+    if threads == 1 or px.size * (mu.size + wm.size) <= PARALLEL_WORK:
+        _velocity_rows(px, py, *sources, u, v)
+        return u, v
+    edges = np.linspace(0, px.size, threads + 1).astype(int)
+
+    def rows(lo, hi):
+        _velocity_rows(px[lo:hi], py[lo:hi], *sources, u[lo:hi], v[lo:hi])
+
+    list(_pool(threads).map(rows, edges[:-1], edges[1:]))
     return u, v
