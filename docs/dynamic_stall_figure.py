@@ -4,10 +4,12 @@ reduced frequency (pitch about 3/4 chord, alpha = 20 +/- 15 deg, NACA 0012, Re =
 polar) and the paper's case (both foils) against the quasi-steady model.
 
     python docs/dynamic_stall_figure.py   ->  docs/figures/dynamic_stall_loops.png, dynamic_stall.png
+    python docs/dynamic_stall_figure.py constants   (the time-constant table, printed as Markdown)
 """
 
 from __future__ import annotations
 
+import sys
 from dataclasses import replace
 from pathlib import Path
 
@@ -31,6 +33,30 @@ def loops(out=FIGURES / "dynamic_stall_loops.png"):
     stall_loops.figure([r for r in results if r.deep], out)
     print("\n".join(stall_loops.report_lines(results, out.name)))
     print(out)
+
+
+#: One constant changed at a time ([dynamic_stall] keys), against the literature values.
+CONSTANT_CHANGES = {"none (literature values)": {}, "`t_f` 3 -> 6": {"t_f": 6.0}, "`t_f` 3 -> 12": {"t_f": 12.0},
+                    "`t_v` 6 -> 12": {"t_v": 12.0}, "`t_vl` 7 -> 11": {"t_vl": 11.0}}
+
+
+def constants():
+    """Mean rms (Cl / Cd / Cm) over the deep loops on NeuralFoil's polars and over the loops with a
+    supplied table on it, per onset criterion, for each of CONSTANT_CHANGES."""
+    deep = [lp for lp in stall_loops.load_loops() if stall_loops.is_deep(lp)]
+    sets = {"NeuralFoil": (deep, stall_loops.polars_for),
+            "table": ([lp for lp in deep if lp.section in stall_loops.SUPPLIED_POLARS], stall_loops.supplied_polars_for)}
+    columns = [(onset, name) for onset in ("pressure", "lagged-angle") for name in sets]
+    print("| change | " + " | ".join(f"{onset} onset, {name}" for onset, name in columns) + " |")
+    print("|---" * (len(columns) + 1) + "|")
+    for label, change in CONSTANT_CHANGES.items():
+        cells = []
+        for onset, name in columns:
+            loops_, polars = sets[name]
+            curves = stall_loops.simulate_loops(loops_, "dynamic-stall", polars=polars, options={**change, "onset": onset})
+            rms = [stall_loops.rms_errors(lp, c) for lp, c in zip(loops_, curves)]
+            cells.append(" / ".join(f"{np.mean([r[c] for r in rms if c in r]):.3f}" for c in stall_loops.COEFFICIENTS))
+        print(f"| {label} | " + " | ".join(cells) + " |")
 
 
 def main(out=FIGURES / "dynamic_stall.png"):
@@ -69,5 +95,8 @@ def main(out=FIGURES / "dynamic_stall.png"):
 
 
 if __name__ == "__main__":
-    loops()
-    main()
+    if sys.argv[1:] == ["constants"]:
+        constants()
+    else:
+        loops()
+        main()
