@@ -379,3 +379,24 @@ def test_parallel_velocity_sums_equal_serial():
             np.testing.assert_array_equal(v, vs)
     finally:
         numba.set_num_threads(threads)
+
+
+def _threaded_velocity_sum():
+    b = geometry.body(FAMILY, 100, 1.0, 1 / 3, 0.0, 0.1, 0.0, 0.0, 0.0, 0.0)
+    bx, by = np.ascontiguousarray(b.nodes.T)
+    rng = np.random.default_rng(3)
+    n = kernels.PARALLEL_WORK // 100 + 1
+    wx, wy, wm = rng.uniform(-1, 10, n), rng.uniform(-2, 2, n), rng.normal(size=n)
+    u, v = kernels.velocity(wx, wy, bx, by, rng.normal(size=100), rng.normal(size=100), wx, wy, wm, 0.0025)
+    return float(np.sum(u)), float(np.sum(v))
+
+
+def test_threaded_velocity_sums_work_in_a_forked_child():
+    # A child forked after the parent's threaded sums has none of the parent's threads: it starts
+    # its own (with the parent's pool it waited forever) and gives the same numbers.
+    import multiprocessing
+
+    parent = _threaded_velocity_sum()
+    with multiprocessing.get_context("fork").Pool(1) as pool:
+        child = pool.apply_async(_threaded_velocity_sum).get(timeout=60)
+    assert child == parent

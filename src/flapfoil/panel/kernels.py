@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import functools
 import math
+import os
 from concurrent.futures import ThreadPoolExecutor
 
 import numba
@@ -245,7 +246,8 @@ def _velocity_rows(px, py, bx, by, mu, sigma, wx, wy, wm, core2, wall, has_wall,
 
 
 @functools.cache
-def _pool(threads: int) -> ThreadPoolExecutor:
+def _pool(threads: int, pid: int) -> ThreadPoolExecutor:
+    """One pool per thread count and process (a forked child has none of its parent's threads)."""
     return ThreadPoolExecutor(threads, thread_name_prefix="flapfoil-velocity")
 
 
@@ -266,5 +268,5 @@ def velocity(px, py, bx, by, mu, sigma, wx, wy, wm, core2, wall=None):
     def rows(lo, hi):
         _velocity_rows(px[lo:hi], py[lo:hi], *sources, u[lo:hi], v[lo:hi])
 
-    list(_pool(threads).map(rows, edges[:-1], edges[1:]))
+    list(_pool(threads, os.getpid()).map(rows, edges[:-1], edges[1:]))
     return u, v
