@@ -359,22 +359,27 @@ def test_against_u2diif_teng1987():
         assert abs(got) == pytest.approx(abs(ref), rel=0.10)
 
 
-def test_parallel_velocity_sums_equal_serial():
-    # Above kernels.PARALLEL_WORK interactions the velocity sums run as row slices on threads:
-    # the result is bitwise that of one call on all rows, whatever the thread count.
-    rng = np.random.default_rng(2)
+def _large_velocity_problem(seed):
+    """A body and a random wake with just over kernels.PARALLEL_WORK interactions (threaded sums)."""
+    rng = np.random.default_rng(seed)
     b = geometry.body(FAMILY, 100, 1.0, 1 / 3, 0.0, 0.1, 0.0, 0.0, 0.0, 0.0)
     bx, by = np.ascontiguousarray(b.nodes.T)
     n = kernels.PARALLEL_WORK // 100 + 1
     wx, wy, wm = rng.uniform(-1, 10, n), rng.uniform(-2, 2, n), rng.normal(size=n)
-    mu, sigma = rng.normal(size=100), rng.normal(size=100)
-    us, vs = np.zeros(n), np.zeros(n)
-    kernels._velocity_rows(wx, wy, bx, by, mu, sigma, wx, wy, wm, 0.0025, 3.0, True, us, vs)
+    return wx, wy, bx, by, rng.normal(size=100), rng.normal(size=100), wx, wy, wm, 0.0025
+
+
+def test_parallel_velocity_sums_equal_serial():
+    # Above kernels.PARALLEL_WORK interactions the velocity sums run as row slices on threads:
+    # the result is bitwise that of one call on all rows, whatever the thread count.
+    args = _large_velocity_problem(2)
+    us, vs = np.zeros(args[0].size), np.zeros(args[0].size)
+    kernels._velocity_rows(*args, 3.0, True, us, vs)
     threads, most = numba.get_num_threads(), numba.config.NUMBA_NUM_THREADS
     try:
         for count in sorted({1, min(2, most), most}):
             numba.set_num_threads(count)
-            u, v = kernels.velocity(wx, wy, bx, by, mu, sigma, wx, wy, wm, 0.0025, 3.0)
+            u, v = kernels.velocity(*args, 3.0)
             np.testing.assert_array_equal(u, us)
             np.testing.assert_array_equal(v, vs)
     finally:
@@ -382,12 +387,7 @@ def test_parallel_velocity_sums_equal_serial():
 
 
 def _threaded_velocity_sum():
-    b = geometry.body(FAMILY, 100, 1.0, 1 / 3, 0.0, 0.1, 0.0, 0.0, 0.0, 0.0)
-    bx, by = np.ascontiguousarray(b.nodes.T)
-    rng = np.random.default_rng(3)
-    n = kernels.PARALLEL_WORK // 100 + 1
-    wx, wy, wm = rng.uniform(-1, 10, n), rng.uniform(-2, 2, n), rng.normal(size=n)
-    u, v = kernels.velocity(wx, wy, bx, by, rng.normal(size=100), rng.normal(size=100), wx, wy, wm, 0.0025)
+    u, v = kernels.velocity(*_large_velocity_problem(3))
     return float(np.sum(u)), float(np.sum(v))
 
 
