@@ -35,28 +35,18 @@ def loops(out=FIGURES / "dynamic_stall_loops.png"):
     print(out)
 
 
-#: One constant changed at a time ([dynamic_stall] keys), against the literature values.
-CONSTANT_CHANGES = {"none (literature values)": {}, "`t_f` 3 -> 6": {"t_f": 6.0}, "`t_f` 3 -> 12": {"t_f": 12.0},
-                    "`t_v` 6 -> 12": {"t_v": 12.0}, "`t_vl` 7 -> 11": {"t_vl": 11.0}}
-
-
 def constants():
     """Mean rms (Cl / Cd / Cm) over the deep loops on NeuralFoil's polars and over the loops with a
-    supplied table on it, per onset criterion, for each of CONSTANT_CHANGES."""
+    supplied table on it, per onset criterion, for each of stall_loops.TIME_CONSTANT_CHANGES."""
     deep = [lp for lp in stall_loops.load_loops() if stall_loops.is_deep(lp)]
     sets = {"NeuralFoil": (deep, stall_loops.polars_for),
             "table": ([lp for lp in deep if lp.section in stall_loops.SUPPLIED_POLARS], stall_loops.supplied_polars_for)}
     columns = [(onset, name) for onset in ("pressure", "lagged-angle") for name in sets]
     print("| change | " + " | ".join(f"{onset} onset, {name}" for onset, name in columns) + " |")
     print("|---" * (len(columns) + 1) + "|")
-    for label, change in CONSTANT_CHANGES.items():
-        cells = []
-        for onset, name in columns:
-            loops_, polars = sets[name]
-            curves = stall_loops.simulate_loops(loops_, "dynamic-stall", polars=polars, options={**change, "onset": onset})
-            rms = [stall_loops.rms_errors(lp, c) for lp, c in zip(loops_, curves)]
-            cells.append(" / ".join(f"{np.mean([r[c] for r in rms if c in r]):.3f}" for c in stall_loops.COEFFICIENTS))
-        print(f"| {label} | " + " | ".join(cells) + " |")
+    for label, change in stall_loops.TIME_CONSTANT_CHANGES.items():
+        means = (stall_loops.mean_rms(*sets[name], {**change, "onset": onset}) for onset, name in columns)
+        print(f"| {label} | " + " | ".join(" / ".join(f"{x:.3f}" for x in m.values()) for m in means) + " |")
 
 
 def main(out=FIGURES / "dynamic_stall.png"):

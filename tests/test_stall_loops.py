@@ -269,3 +269,24 @@ def test_the_lagged_angle_onset_wins_on_the_supplied_polar_and_the_default_on_ne
     default, lagged = (sl.deep_mean_rms(results, m) for m in ("dynamic-stall", sl.LAGGED_ANGLE))
     for coef in ("cd", "cm"):
         assert default[coef] < 0.9 * lagged[coef], (coef, default, lagged)
+
+
+def test_no_single_time_constant_change_lowers_every_rms_on_neuralfoil():
+    """docs/dynamic_stall.md's tuning table: changing one of L&B's time constants (TIME_CONSTANT_CHANGES)
+    never lowers all three mean rms over the deep loops on NeuralFoil's polars, with either onset,
+    and never brings Cl below 0.43 (the polar's late stall); on the NACA 0015 loops' own table,
+    with the lagged-angle onset, t_v = 12 lowers all three and t_f = 6 brings Cl under its target
+    (measured 0.230 / 0.068 / 0.058 and Cl 0.196)."""
+    deep = [lp for lp in sl.load_loops() if sl.is_deep(lp)]
+    changes = [c for c in sl.TIME_CONSTANT_CHANGES.values() if c]
+    for onset in ("pressure", "lagged-angle"):
+        base = sl.mean_rms(deep, options={"onset": onset})
+        assert base["cl"] > 0.43, (onset, base)
+        for change in changes:
+            got = sl.mean_rms(deep, options={**change, "onset": onset})
+            assert any(got[c] >= base[c] for c in base) and got["cl"] > 0.43, (onset, change, got)
+    tabled = [lp for lp in deep if lp.section in sl.SUPPLIED_POLARS]
+    base, slow_vortex, slow_f = (sl.mean_rms(tabled, sl.supplied_polars_for, {**change, "onset": "lagged-angle"})
+                                 for change in ({}, {"t_v": 12.0}, {"t_f": 6.0}))
+    assert all(slow_vortex[c] < base[c] for c in base), (slow_vortex, base)
+    assert slow_f["cl"] <= sl.TARGET["cl"] < base["cl"], (slow_f, base)

@@ -283,10 +283,27 @@ def compare(runs=tuple(RUNS), steps: int = STEPS) -> list[LoopResult]:
     return results
 
 
+def mean_per_coefficient(rms: list[dict]) -> dict[str, float]:
+    """Mean of rms_errors' dicts, per coefficient measured on any of them."""
+    return {c: float(np.mean(v)) for c in COEFFICIENTS if (v := [r[c] for r in rms if c in r])}
+
+
 def deep_mean_rms(results, run: str) -> dict[str, float]:
     """Mean rms of `run` over the deep-stall loops, per coefficient measured on any of them."""
-    deep = [r for r in results if r.deep and run in r.rms]
-    return {c: float(np.mean(v)) for c in COEFFICIENTS if (v := [r.rms[run][c] for r in deep if c in r.rms[run]])}
+    return mean_per_coefficient([r.rms[run] for r in results if r.deep and run in r.rms])
+
+
+#: L&B time constants changed one at a time ([dynamic_stall] keys), for docs/dynamic_stall.md's
+#: tuning table; the first entry keeps the literature values.
+TIME_CONSTANT_CHANGES = {"none (literature values)": {}, "`t_f` 3 -> 6": {"t_f": 6.0},
+                         "`t_f` 3 -> 12": {"t_f": 12.0}, "`t_v` 6 -> 12": {"t_v": 12.0},
+                         "`t_vl` 7 -> 11": {"t_vl": 11.0}}
+
+
+def mean_rms(loops, polars=polars_for, options: dict | None = None, model: str = "dynamic-stall") -> dict[str, float]:
+    """Mean rms per coefficient of `model` (case-table `options`) over `loops` on polars(section, re)."""
+    curves = simulate_loops(loops, model, polars=polars, options=options)
+    return mean_per_coefficient([rms_errors(lp, c) for lp, c in zip(loops, curves)])
 
 
 def summary(results) -> dict:
