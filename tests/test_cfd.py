@@ -9,6 +9,7 @@ import math
 import os
 import re
 import shutil
+import subprocess
 import sys
 from pathlib import Path
 
@@ -283,13 +284,33 @@ def test_camber_power_is_the_pressure_work_of_the_morphing_wall(serial_run):
 TINY = {**QUICK, "motion": {**QUICK["motion"], "frequency_hz": 10.0, "heave_over_chord": 0.02,
                              "pitch_amplitude_deg": 3.0, "camber_transition_time": 0.02},
         "flow": {"viscosity": 1e-5},
-        "cfd": {"mesh": "coarse", "domain_chords": 6}}
+        "cfd": {"mesh": "coarse", "domain_chords": 6, "keep_case": True}}
+
+
+#: Run-to-run spread of pimpleFoam itself on TINY's morphing foil: one `flapfoil run` of ten,
+#: under the full test suite's load, gave a mean thrust 3e-4 off the others (2.4e-5 of the peak
+#: vertical force, from the first sample on) with its case files and mesh those of the others;
+#: nine runs here, loaded and idle, were bitwise equal. What flapfoil writes is compared byte for byte.
+SOLVER_REPRODUCIBILITY = 1e-3
+
+
+def _case_files(folder: Path) -> dict[str, object]:
+    """Every input file of an OpenFOAM case folder (mesh included), not the logs: its bytes, or
+    for a numpy archive (whose zip entries carry the time of writing) its arrays' bytes."""
+    def content(f: Path):
+        if f.suffix != ".npz":
+            return f.read_bytes()
+        with np.load(f) as arrays:
+            return {name: arrays[name].tobytes() for name in arrays.files}
+    return {str(f.relative_to(folder)): content(f) for f in sorted(folder.rglob("*"))
+            if f.is_file() and not f.name.startswith("log.")}
 
 
 @pytest.mark.xdist_group("cfd-long")
 def test_flapfoil_run_cfd_json_contract_cache_and_cluster_round_trip(tmp_path):
     """`flapfoil run` runs the two foils at once where the machine has 2 cores (one solver each,
-    models.cfd.concurrent_runs), each cluster Allrun alone: the same numbers either way."""
+    models.cfd.concurrent_runs); `flapfoil cfd write` writes the very same cases for a cluster
+    (every file, mesh included, byte for byte), and their own Allrun gives the same numbers."""
     f = tmp_path / "tiny.toml"
     f.write_text("\n".join(f"[{table}]\n" + "\n".join(f"{k} = {json.dumps(v)}" for k, v in values.items())
                            for table, values in TINY.items()))
@@ -302,20 +323,23 @@ def test_flapfoil_run_cfd_json_contract_cache_and_cluster_round_trip(tmp_path):
         assert all(np.isfinite(m[k]) for k in ("mean_thrust_n", "mean_vertical_n", "thrust_coefficient"))
     again = run_subprocess(["run", f, "--model", "cfd", "--json"])
     assert again[0] == 0 and json.loads(again[1]) == doc            # cached: the same numbers
-    # the same case written for a cluster, run by its own Allrun, read back: the same numbers
     code, _, err = run_subprocess(["cfd", "write", f, "--out", tmp_path / "cluster"])
     assert code == 0, err
     unread = run_subprocess(["cfd", "read", tmp_path / "cluster", "--json"])
     assert unread[0] == 2 and "Allrun" in unread[2]
     for foil in ("symmetric", "morphing"):
-        import subprocess
-
+        written = _case_files(tmp_path / "cluster" / foil)
+        ran = [_case_files(c) for c in solve.cache_root().iterdir()
+               if (c / "flapfoil.json").exists() and (c / "flapfoil.json").read_bytes() == written["flapfoil.json"]]
+        assert len(ran) == 1, foil                                   # the case `flapfoil run` kept
+        assert {k: ran[0].get(k) for k in written} == written, foil
         subprocess.run([str(tmp_path / "cluster" / foil / "Allrun")], check=True, env=openfoam.environment())
     code, out, err = run_subprocess(["cfd", "read", tmp_path / "cluster", "--json"])
     assert code == 0, err
     read = json.loads(out)
     for foil in ("symmetric", "morphing"):
-        assert read["foils"][foil]["mean_thrust_n"] == pytest.approx(doc["foils"][foil]["mean_thrust_n"], rel=1e-6)
+        assert read["foils"][foil]["mean_thrust_n"] == pytest.approx(doc["foils"][foil]["mean_thrust_n"],
+                                                                     rel=SOLVER_REPRODUCIBILITY)
 
 
 def test_stop_ends_a_running_solver_and_its_case_resumes(tmp_path):
