@@ -289,8 +289,9 @@ TINY = {**QUICK, "motion": {**QUICK["motion"], "frequency_hz": 10.0, "heave_over
 
 #: Run-to-run spread of pimpleFoam itself on TINY's morphing foil: one `flapfoil run` of ten,
 #: under the full test suite's load, gave a mean thrust 3e-4 off the others (2.4e-5 of the peak
-#: vertical force, from the first sample on) with its case files and mesh those of the others;
-#: nine runs here, loaded and idle, were bitwise equal. What flapfoil writes is compared byte for byte.
+#: vertical force, from the first sample on) with the same cache key (every case file but the
+#: mesh) and the same checkMesh figures to 10 digits (its mesh was not kept); nine runs here,
+#: loaded and idle, were bitwise equal. What flapfoil writes, mesh included, is compared byte for byte.
 SOLVER_REPRODUCIBILITY = 1e-3
 
 
