@@ -291,7 +291,8 @@ TINY = {**QUICK, "motion": {**QUICK["motion"], "frequency_hz": 10.0, "heave_over
 #: under the full test suite's load, gave a mean thrust 3e-4 off the others (2.4e-5 of the peak
 #: vertical force, from the first sample on) with the same cache key (every case file but the
 #: mesh) and the same checkMesh figures to 10 digits (its mesh was not kept); eight runs alone,
-#: loaded and idle, were bitwise equal, three in test runs within 1e-6. What flapfoil writes, mesh included, is compared byte for byte.
+#: loaded and idle, were bitwise equal, three in test runs within 1e-6. What flapfoil writes,
+#: mesh included, is compared byte for byte.
 SOLVER_REPRODUCIBILITY = 1e-3
 
 
