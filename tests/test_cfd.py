@@ -296,16 +296,15 @@ TINY = {**QUICK, "motion": {**QUICK["motion"], "frequency_hz": 10.0, "heave_over
 SOLVER_REPRODUCIBILITY = 1e-3
 
 
-def _case_files(folder: Path) -> dict[str, object]:
-    """Every input file of an OpenFOAM case folder (mesh included), not the logs: its bytes, or
-    for a numpy archive (whose zip entries carry the time of writing) its arrays' bytes."""
-    def content(f: Path):
-        if f.suffix != ".npz":
-            return f.read_bytes()
-        with np.load(f) as arrays:
-            return {name: arrays[name].tobytes() for name in arrays.files}
-    return {str(f.relative_to(folder)): content(f) for f in sorted(folder.rglob("*"))
-            if f.is_file() and not f.name.startswith("log.")}
+def _content(f: Path):
+    """A case file's bytes, or for a numpy archive (whose zip entries carry the time of writing)
+    its arrays' bytes; None where there is no such file."""
+    if not f.is_file():
+        return None
+    if f.suffix != ".npz":
+        return f.read_bytes()
+    with np.load(f) as arrays:
+        return {name: arrays[name].tobytes() for name in arrays.files}
 
 
 @pytest.mark.xdist_group("cfd-long")
@@ -330,11 +329,13 @@ def test_flapfoil_run_cfd_json_contract_cache_and_cluster_round_trip(tmp_path):
     unread = run_subprocess(["cfd", "read", tmp_path / "cluster", "--json"])
     assert unread[0] == 2 and "Allrun" in unread[2]
     for foil in ("symmetric", "morphing"):
-        written = _case_files(tmp_path / "cluster" / foil)
-        ran = [_case_files(c) for c in solve.cache_root().iterdir()
-               if (c / "flapfoil.json").exists() and (c / "flapfoil.json").read_bytes() == written["flapfoil.json"]]
+        cluster = tmp_path / "cluster" / foil
+        meta = _content(cluster / "flapfoil.json")
+        ran = [c for c in solve.cache_root().iterdir() if _content(c / "flapfoil.json") == meta]
         assert len(ran) == 1, foil                                   # the case `flapfoil run` kept
-        assert {k: ran[0].get(k) for k in written} == written, foil
+        # every input file (mesh included; not the logs) as `flapfoil run` ran it
+        names = [f.relative_to(cluster) for f in cluster.rglob("*") if f.is_file() and not f.name.startswith("log.")]
+        assert all(_content(ran[0] / n) == _content(cluster / n) for n in names), foil
         subprocess.run([str(tmp_path / "cluster" / foil / "Allrun")], check=True, env=openfoam.environment())
     code, out, err = run_subprocess(["cfd", "read", tmp_path / "cluster", "--json"])
     assert code == 0, err
