@@ -119,7 +119,7 @@ class RunResult:
     def to_xarray(self):
         """xarray.Dataset over (foil, time): the histories, the motion (heave_m, pitch_deg,
         camber) and the cycle metrics per foil; units in each variable's attrs."""
-        from .history import to_dataset
+        from .run_dataset import to_dataset
 
         motions = {foil: motion_for(self.case, foil, self.derived) for foil in self.histories}
         ds = to_dataset(self.histories, motions, self.metrics)
