@@ -35,6 +35,7 @@ no user text (section names, file names) is ever written to XFOIL's input, and e
 XFOIL reads or writes is a fixed name inside the run directory.
 
 The executable is `$FLAPFOIL_XFOIL` (a path or a command name), else `xfoil` on PATH.
+`python -m flapfoil.polars.xfoil` builds the shim and checks that XFOIL completes a viscous polar.
 """
 
 from __future__ import annotations
@@ -44,6 +45,7 @@ import os
 import shutil
 import signal
 import subprocess
+import sys
 import tempfile
 import threading
 import time
@@ -483,3 +485,27 @@ def xfoil_polars(jobs: list[tuple[np.ndarray, float]], alpha_deg, *, workers: in
     with ThreadPoolExecutor(max_workers=workers, thread_name_prefix="xfoil") as pool:
         futures = [pool.submit(xfoil_polar, c, r, alpha_deg, **kw) for c, r in jobs]
         return [f.result() for f in futures]
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Build the shim and check that XFOIL completes a viscous NACA 0012 polar."""
+    import numpy as np
+
+    from ..sections import naca4_coordinates
+
+    try:
+        path = xfoil_build.build_shim(force="--force" in (argv or sys.argv[1:]))
+        print(f"shim: {path}")
+        print(f"xfoil: {find_xfoil()}")
+        alpha = np.arange(-5.0, 6.0, 1.0)
+        pol = xfoil_polar(naca4_coordinates(0.0, 0.0, 0.12), 1e4, alpha, timeout_s=60)
+    except (xfoil_build.ShimBuildError, XfoilError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 1
+    n_ok = int(pol.confidence.sum())
+    print(f"check: NACA0012 Re=1e4 alpha -5..5: {n_ok}/{len(alpha)} points converged")
+    return 0 if n_ok >= len(alpha) - 1 else 1
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -14,7 +14,7 @@ as intended. Nothing else is changed. The library has no dependencies (`-nostdli
 is built once with the system C compiler (`cc`, or `$CC`) in a few tens of milliseconds
 into the user cache directory, and is never committed.
 
-Run `python -m flapfoil.polars.xfoil_build` to build it ahead of time (CI does) and
+Run `python -m flapfoil.polars.xfoil` to build it ahead of time (CI does) and
 check that XFOIL then completes a viscous run.
 """
 
@@ -25,7 +25,6 @@ import os
 import platform
 import shutil
 import subprocess
-import sys
 import tempfile
 from pathlib import Path
 
@@ -92,28 +91,3 @@ def build_shim(directory: Path | None = None, force: bool = False) -> Path:
                                  + (msg[-1] if msg else f"{cc} exited with {res.returncode}"))
         os.replace(out, target)
     return target
-
-
-def main(argv: list[str] | None = None) -> int:
-    """Build the shim and check that XFOIL completes a viscous NACA 0012 polar."""
-    import numpy as np
-
-    from .xfoil import XfoilError, find_xfoil, xfoil_polar
-    from ..sections import naca4_coordinates
-
-    try:
-        path = build_shim(force="--force" in (argv or sys.argv[1:]))
-        print(f"shim: {path}")
-        print(f"xfoil: {find_xfoil()}")
-        alpha = np.arange(-5.0, 6.0, 1.0)
-        pol = xfoil_polar(naca4_coordinates(0.0, 0.0, 0.12), 1e4, alpha, timeout_s=60)
-    except (ShimBuildError, XfoilError) as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        return 1
-    n_ok = int(pol.confidence.sum())
-    print(f"check: NACA0012 Re=1e4 alpha -5..5: {n_ok}/{len(alpha)} points converged")
-    return 0 if n_ok >= len(alpha) - 1 else 1
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())
