@@ -58,6 +58,8 @@ class Motion(_Table):
     camber_transition_time: float = Field(0.5, ge=0, le=1e3, description="finite-rate: time for delta -1 -> +1, s")
     camber_switch_phase_deg: float | None = Field(
         None, ge=-360, le=360, description="finite-rate: phase where the -1 -> +1 ramp starts, deg (default: centred on theta = 0)")
+    camber_ramp: Literal["smooth", "linear"] = Field(
+        "smooth", description="finite-rate: ramp shape, smooth (raised cosine, finite acceleration) or linear (constant rate)")
     camber_scale: float = Field(1.0, ge=0, le=1, description="|delta| the schedule reaches")
     camber_bias: float = Field(0.0, ge=-1, le=1, description="constant added to delta")
 
@@ -260,7 +262,7 @@ def motion_parameters(case: Case, derived: Derived | None = None, schedule: str 
         speed=get("flow.speed"), frequency=d.frequency_hz, heave_amplitude=d.heave_amplitude,
         pitch_amplitude=d.pitch_amplitude, heave_phase=np.radians(get("motion.phase_deg")),
         schedule=schedule or case.motion.camber_schedule, transition_time=get("motion.camber_transition_time"),
-        switch_phase=None if switch is None else np.radians(switch),
+        switch_phase=None if switch is None else np.radians(switch), camber_ramp=case.motion.camber_ramp,
         pitch_bias=np.radians(get("motion.pitch_bias_deg")),
         camber_scale=0.0 if symmetric else get("motion.camber_scale"),
         camber_bias=0.0 if symmetric else get("motion.camber_bias"))

@@ -3,6 +3,7 @@
     h(t)     = h0 sin(2 pi f t - Psi)
     theta(t) = theta0 sin(2 pi f t) + theta_bias
     delta(t) = schedule(theta, alpha, phase)        (camber command in [-1, 1])
+               finite-rate ramps: smooth -cos(pi u / w) (default) or linear -1 + 2 u / w
     gamma    = atan(h_dot / U),  alpha = gamma - theta
 
 Every function broadcasts over leading "case" axes, so a batch of motions is one call.
@@ -17,6 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 SCHEDULES = ("sign-pitch", "sign-alpha", "finite-rate", "none")
+RAMPS = {"linear": 0.0, "smooth": 1.0}   # finite-rate ramp shape -> kinematics_kernel's smooth_ramp column
 TWO_PI = 2.0 * np.pi
 
 
@@ -127,6 +129,7 @@ class MotionParameters:
     pitch_bias: np.ndarray | float = 0.0        # theta offset, rad
     camber_scale: np.ndarray | float = 1.0      # |delta| reached by the schedule
     camber_bias: np.ndarray | float = 0.0       # constant added to delta (clipped to [-1, 1])
+    camber_ramp: str = "smooth"                 # finite-rate: ramp shape, "smooth" | "linear"
 
 
 @dataclass(frozen=True)
@@ -179,15 +182,17 @@ def phases(steps_per_cycle: int, n: int):
 
 def motion_constants(p: MotionParameters) -> tuple[np.ndarray, tuple]:
     """Per-case constants of the compiled motion (kinematics_kernel.COLUMNS) as an
-    (n_cases, 12) array, and the cases' shape (the broadcast of the fields' shapes)."""
+    (n_cases, 13) array, and the cases' shape (the broadcast of the fields' shapes)."""
     if p.schedule not in SCHEDULES:
         raise ValueError(f"unknown camber schedule {p.schedule!r}; allowed: {', '.join(SCHEDULES)}")
+    if p.camber_ramp not in RAMPS:
+        raise ValueError(f"unknown camber ramp {p.camber_ramp!r}; allowed: {', '.join(RAMPS)}")
     f = np.asarray(p.frequency, dtype=float)
     psi = np.asarray(p.heave_phase, dtype=float)
     width = TWO_PI * f * np.asarray(p.transition_time, dtype=float)
     start = -0.5 * width if p.switch_phase is None else p.switch_phase
     cols = [p.speed, f, TWO_PI * f, p.heave_amplitude, p.pitch_amplitude, np.cos(psi), np.sin(psi),
-            p.pitch_bias, width, start, p.camber_scale, p.camber_bias]
+            p.pitch_bias, width, start, p.camber_scale, p.camber_bias, RAMPS[p.camber_ramp]]
     cols = [np.asarray(c, dtype=float) for c in cols]
     lead = np.broadcast_shapes(*(c.shape for c in cols))
     return np.stack([np.broadcast_to(c, lead).ravel() for c in cols], axis=-1), lead

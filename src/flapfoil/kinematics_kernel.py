@@ -22,8 +22,8 @@ NONE, SIGN_PITCH, SIGN_ALPHA, FINITE_RATE = 0, 1, 2, 3
 CODES = {"none": NONE, "sign-pitch": SIGN_PITCH, "sign-alpha": SIGN_ALPHA, "finite-rate": FINITE_RATE}
 # per-case constants, columns of the `cases` array
 COLUMNS = ("speed", "frequency", "omega", "heave_amplitude", "pitch_amplitude", "cos_psi", "sin_psi",
-           "pitch_bias", "width", "start", "camber_scale", "camber_bias")
-(U_, F_, OMEGA_, H0_, TH0_, CPSI_, SPSI_, BIAS_, WIDTH_, START_, SCALE_, CBIAS_) = range(len(COLUMNS))
+           "pitch_bias", "width", "start", "camber_scale", "camber_bias", "smooth_ramp")
+(U_, F_, OMEGA_, H0_, TH0_, CPSI_, SPSI_, BIAS_, WIDTH_, START_, SCALE_, CBIAS_, SMOOTH_) = range(len(COLUMNS))
 
 
 @numba.njit(inline="always")
@@ -34,6 +34,20 @@ def _sign(x):
     if x < 0.0:
         return -1.0
     return 0.0 if x == 0.0 else x
+
+
+@numba.njit(inline="always")
+def _ramp(u, width, smooth):
+    """delta and d(delta)/d(phase) at phase u in [0, width) of a -1 -> +1 ramp.
+
+    linear: delta = -1 + 2 u / w (constant rate: its jumps at the ends are impulses of
+    acceleration); smooth: the raised cosine delta = -cos(pi u / w), whose rate rises from
+    zero and whose acceleration stays finite, (pi / w)^2 at most."""
+    w = width if width > 0 else 1.0
+    if smooth == 0.0:
+        return -1.0 + 2.0 / w * u, 2.0 / w
+    a = np.pi / w
+    return -math.cos(a * u), a * math.sin(a * u)
 
 
 @numba.njit(inline="always")
@@ -57,13 +71,13 @@ def motion_at(phase, sin_p, cos_p, k, schedule):
     elif schedule == FINITE_RATE:   # ramp -1 -> +1 over `width` rad from `start`, back half a cycle later
         width = k[WIDTH_]
         u = (phase - k[START_]) % TWO_PI
-        rate = 2.0 / (width if width > 0 else 1.0)
         if u < width:
-            delta, delta_dot = -1.0 + rate * u, rate
+            delta, delta_dot = _ramp(u, width, k[SMOOTH_])
         elif u < np.pi:
             delta = 1.0
         elif u < np.pi + width:
-            delta, delta_dot = 1.0 - rate * (u - np.pi), -rate
+            delta, delta_dot = _ramp(u - np.pi, width, k[SMOOTH_])
+            delta, delta_dot = -delta, -delta_dot
         else:
             delta = -1.0
         delta_dot = delta_dot * TWO_PI * k[F_]

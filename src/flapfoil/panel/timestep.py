@@ -8,9 +8,9 @@ m = ceil(U dt / (c max_step)) sub-steps per sample and reported at its own sampl
 
 Between two samples heave and pitch follow the cubic Hermite interpolant of the values and
 rates (exact for cubics; for a harmonic motion the error is below (omega dt)^4 / 384 of the
-amplitude), and so do their rates (its derivative). The camber command ramps linearly where
-the schedule ramps (finite rate, delta_dot != 0 at either end) and is held otherwise, so an
-instant sign switch stays instant, between the same two samples.
+amplitude), and so do their rates (its derivative). The camber command follows the same
+interpolant where the schedule ramps (finite rate, delta_dot != 0 at either end) and is held
+otherwise, so an instant sign switch stays instant, between the same two samples.
 """
 
 from __future__ import annotations
@@ -44,13 +44,16 @@ def refine(kin: dict, m: int) -> dict:
         return np.append(inner.reshape(-1), last)
 
     out = {"t": join(t[:-1, None] + tau * step, t[-1])}
-    for name in ("h", "theta"):
+    hermite = {}
+    for name in ("h", "theta", "delta"):
         p, r = kin[name], kin[name + "_dot"]
         p0, p1, r0, r1 = p[:-1, None], p[1:, None], r[:-1, None], r[1:, None]
-        out[name] = join(h00 * p0 + h10 * step * r0 + h01 * p1 + h11 * step * r1, p[-1])
-        out[name + "_dot"] = join((d00 * p0 + d01 * p1) / step + d10 * r0 + d11 * r1, r[-1])
+        hermite[name] = h00 * p0 + h10 * step * r0 + h01 * p1 + h11 * step * r1
+        hermite[name + "_dot"] = (d00 * p0 + d01 * p1) / step + d10 * r0 + d11 * r1
+    for name in ("h", "h_dot", "theta", "theta_dot"):
+        out[name] = join(hermite[name], kin[name][-1])
     d, dd = kin["delta"], kin["delta_dot"]
     ramp = ((dd[:-1] != 0) | (dd[1:] != 0))[:, None]
-    out["delta"] = join(np.where(ramp, d[:-1, None] + tau * (d[1:] - d[:-1])[:, None], d[:-1, None]), d[-1])
-    out["delta_dot"] = join(np.where(ramp, dd[:-1, None] + tau * (dd[1:] - dd[:-1])[:, None], dd[:-1, None]), dd[-1])
+    out["delta"] = join(np.where(ramp, hermite["delta"], d[:-1, None]), d[-1])
+    out["delta_dot"] = join(np.where(ramp, hermite["delta_dot"], dd[:-1, None]), dd[-1])
     return out
