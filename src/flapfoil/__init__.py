@@ -10,7 +10,7 @@ __all__ = ["Case", "run", "RunResult", "polar", "sweep", "InputError", "__versio
 
 
 def __getattr__(name: str):
-    """Lazy re-exports; `sweep` is the subpackage flapfoil.sweep, which is callable (api.sweep)."""
+    """Lazy re-exports; `sweep` is the subpackage flapfoil.sweep, which is callable (sweep.call)."""
     import importlib
 
     if name == "sweep":

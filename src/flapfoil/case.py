@@ -339,6 +339,16 @@ def load_case(path: str | Path | None) -> Case:
     return case_from_dict(read_toml(path), str(path))
 
 
+def as_case(case=None) -> Case:
+    """A Case from a Case, a dict of case tables, a TOML path or None (the paper's case): what
+    the Python API's calls take."""
+    if case is None or isinstance(case, Case):
+        return case or Case.paper()
+    if isinstance(case, dict):
+        return Case.from_dict(case)
+    return Case.from_toml(case)
+
+
 def _toml_value(v) -> str:
     if isinstance(v, bool):
         return "true" if v else "false"
