@@ -175,7 +175,7 @@ def wake_speed(motion):
 
 def _spectra(motion, setup, ar, speed):
     """Per harmonic of the run: the downwash factor kappa(k A) Gamma_b / Gamma_c, C(k) and omega."""
-    from .models.theodorsen import theodorsen_function
+    from .unsteady import theodorsen_function
 
     n = np.shape(motion.t)[-1]
     dt = np.asarray(motion.t)[..., 1:2] - np.asarray(motion.t)[..., 0:1]
@@ -189,9 +189,9 @@ def _spectra(motion, setup, ar, speed):
 def circulatory_lift(history, motion, setup, added_mass_in_loads: bool):
     """rho U Gamma s, the vertical part of the Kutta-Joukowski force (|V| cos(gamma) = U):
     -(F_v - F_v,added mass) - D sin(gamma). The added-mass part comes from the model's parts when
-    it splits them, from thin-plate theory (`added_mass.non_circulatory`) when its loads hold it
+    it splits them, from thin-plate theory (`unsteady.non_circulatory`) when its loads hold it
     unsplit, and is zero for a model without added mass."""
-    from .models.added_mass import non_circulatory
+    from .unsteady import non_circulatory
 
     if "vertical_added_mass" in history.parts:
         v_a = history.parts["vertical_added_mass"]

@@ -3,13 +3,8 @@
 Circulatory part: the quasi-steady polar (models.quasi_steady.section_loads) evaluated at the
 effective 3/4-chord angle of attack (Theodorsen 1935, the angle behind the Q term)
     alpha_3/4 = alpha - (3/4 - x_p) c theta_dot / |V_rel|
-Non-circulatory part (Theodorsen 1935; Leishman 2006, eq. 8.129-8.130), written with b = c/2,
-a = 2 x_p - 1 (pivot aft of mid-chord in half chords) and the chord-normal components of the
-motion, so that it is exact for the normal added mass pi rho b^2 of a flat plate at any theta:
-    N_nc = -pi rho b^2 s [A + a b theta_ddot - U theta_dot cos(theta)]        along n = (sin theta, cos theta)
-    M_nc = -pi rho b^2 s [a b A + b (1/2 - a) U theta_dot cos(theta) + b^2 (1/8 + a^2) theta_ddot]
-    A    = h_ddot cos(theta) - h_dot theta_dot sin(theta)     (normal acceleration of the pivot)
-(world frame, M nose-up about the pivot). The chordwise Kirchhoff coupling is neglected.
+Non-circulatory part: the thin-plate added-mass loads of `unsteady.non_circulatory` (Theodorsen
+1935; exact for the normal added mass pi rho b^2 of a flat plate at any theta).
 """
 
 from __future__ import annotations
@@ -20,20 +15,7 @@ import numpy as np
 
 from ..forces import actuator_power, project, projection_angle
 from ..history import History
-
-
-def non_circulatory(motion, density, chord, span, pivot, linear: bool = False):
-    """(thrust, vertical, moment) of the added-mass loads; `linear` uses cos(theta) = 1,
-    sin(theta) = theta and A = h_ddot (Theodorsen's small-amplitude form)."""
-    b, a = 0.5 * chord, 2.0 * pivot - 1.0
-    U, th = motion.speed, motion.theta
-    cos, sin = (np.ones_like(th), th) if linear else (np.cos(th), np.sin(th))
-    A = motion.h_ddot * cos - (0.0 if linear else motion.h_dot * motion.theta_dot * sin)
-    m = np.pi * density * b**2 * span
-    normal = -m * (A + a * b * motion.theta_ddot - U * motion.theta_dot * cos)
-    moment = -m * (a * b * A + b * (0.5 - a) * U * motion.theta_dot * cos
-                   + b**2 * (0.125 + a**2) * motion.theta_ddot)
-    return -normal * sin, normal * cos, moment
+from ..unsteady import non_circulatory
 
 
 def pitch_rate_motion(motion, chord, pivot):

@@ -23,7 +23,7 @@ min(|d alpha/ds| / r0, 1);
     C_V = C_N^C (1 - K(f'')),  C_N^v_n = C_N^v_{n-1} e^{-ds/T_v} + [dC_V e^{-ds/(2 T_v)} while fed]
     C_M^v = -x_cp (1 - cos(pi min(tau_v/T_vl, 1))) C_N^v
 Loads: Cl = C_N cos(alpha) + C_C sin(alpha), Cd = C_N sin(alpha) - C_C cos(alpha) with the
-polar-based part never below Cd0; added mass as in models.added_mass.non_circulatory;
+polar-based part never below Cd0; added mass as in unsteady.non_circulatory;
 projected with forces.project. Every state starts in its periodic steady state (the sampled
 motion is periodic in steps_per_cycle): the linear lags exactly, the stall states by repeating
 the first cycle.
@@ -120,7 +120,7 @@ def stall_loads(setup, motion, polars, o: DynamicStallTable) -> dict[str, np.nda
 
 def simulate(setup, motion, polars) -> History:
     from ..errors import InputError
-    from .added_mass import non_circulatory
+    from ..unsteady import non_circulatory
 
     if setup.instantaneous_reynolds:
         raise InputError("simulation.reynolds: the dynamic-stall model uses the polar at the design "

@@ -33,7 +33,7 @@ from pydantic import BaseModel, ConfigDict, Field
 from ..forces import actuator_power
 from ..history import History
 from ..thin_airfoil import camber_integrals, family_of
-from .added_mass import non_circulatory
+from ..unsteady import non_circulatory, theodorsen_function
 
 JONES = ((0.165, 0.0455), (0.335, 0.3))   # (A_i, b_i) of Wagner's function, R.T. Jones (1940)
 
@@ -54,15 +54,6 @@ POLAR_FREE = "[theodorsen] viscous_drag = false"
 def needs_polars(options) -> bool:
     """Only the viscous drag reads the polar."""
     return (options if options is not None else TheodorsenTable()).viscous_drag
-
-
-def theodorsen_function(k):
-    """C(k) = H1^(2)(k) / (H1^(2)(k) + i H0^(2)(k)), k = omega b / U (Theodorsen 1935)."""
-    from scipy import special   # heavy import, only when the model runs
-
-    k = np.asarray(k, dtype=float)
-    h1, h0 = special.hankel2(1, k), special.hankel2(0, k)
-    return h1 / (h1 + 1j * h0)
 
 
 def jones_function(k):
