@@ -19,6 +19,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from cfd_runs import DATA, FIGURES, LEVELS, SYMMETRIC, finished, kinsey_dumas_case, paper  # noqa: E402
 
 from flapfoil.cfd import reference  # noqa: E402
+from flapfoil.validation import cfd  # noqa: E402
 from flapfoil.runner import run_case  # noqa: E402
 
 FAST = ("quasi-steady", "theodorsen", "dynamic-stall", "panel")
@@ -112,7 +113,7 @@ def reference_scatter():
     if not path.exists():
         return
     rows = reference.load(path)
-    entries = reference.compare(rows, list(FAST))
+    entries = cfd.compare(rows, list(FAST))
     fig, axes = plt.subplots(1, 2, figsize=(10, 4.5))
     for name, marker in zip(FAST, "osD^"):
         es = [e for e in entries if e["model"] == name]

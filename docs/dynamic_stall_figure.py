@@ -19,7 +19,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from flapfoil import kinematics, stall_loops  # noqa: E402
+from flapfoil import kinematics  # noqa: E402
+from flapfoil.validation import stall_loops  # noqa: E402
 from flapfoil.case import Case, derive, setup_of  # noqa: E402
 from flapfoil.models import dynamic_stall  # noqa: E402
 from flapfoil.runner import polars_for, simulate_foil  # noqa: E402

@@ -1,5 +1,5 @@
 """Validation of docs/finite_span.md: C_T of the 2D models with span_effects = "lifting-line"
-against PteraSoftware's UVLM, aspect ratio 1, 2, 4, 10 and k = 0.3 ... 1.5 (span_validation).
+against PteraSoftware's UVLM, aspect ratio 1, 2, 4, 10 and k = 0.3 ... 1.5 (validation.finite_span).
 
     python docs/finite_span_figures.py   ->  docs/figures/finite_span_validation.png and the
                                              markdown table (stdout), ~15 min on 2 cores
@@ -16,7 +16,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from flapfoil.span_validation import case_for, thrust_coefficient  # noqa: E402
+from flapfoil.validation.finite_span import case_for, thrust_coefficient  # noqa: E402
 
 ASPECT_RATIOS = (1, 2, 4, 10)
 FREQUENCIES = (0.3, 0.6, 0.9, 1.2, 1.5)

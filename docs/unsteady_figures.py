@@ -14,7 +14,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from flapfoil import kinematics, validation  # noqa: E402
+from flapfoil import kinematics  # noqa: E402
+from flapfoil.validation import experiments, theory  # noqa: E402
 from flapfoil.case import Case, Setup  # noqa: E402
 from flapfoil.models import theodorsen  # noqa: E402
 from flapfoil.polars.table import Polars  # noqa: E402
@@ -121,8 +122,8 @@ def validation_figure(path):
     """Every registered model against Garrick and the experiments."""
     from flapfoil.models import MODELS
 
-    results = {n: validation.sweep_model(n, 64) for n in MODELS}
-    validation.figure(results, validation.sweep_garrick(), validation.load_experiments(), path)
+    results = {n: experiments.sweep_model(n, 64) for n in MODELS}
+    experiments.figure(results, theory.sweep_garrick(), experiments.load_experiments(), path)
 
 
 if __name__ == "__main__":

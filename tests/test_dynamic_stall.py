@@ -249,7 +249,7 @@ def test_lagged_angle_onset_separates_at_static_stall_when_slow_and_later_when_f
     """Sheng et al.'s criterion: alpha' (lag T_alpha) past a_ss + 3.6 deg once the reduced pitch
     rate passes r0 = 0.01; in slow motion both criteria separate the leading edge at the static
     stall (NACA 0012, Re 4e6: 19 deg), at k = 0.1 (r up to 0.017) the lagged-angle one later."""
-    from flapfoil import stall_loops
+    from flapfoil.validation import stall_loops
 
     polars = stall_loops.polars_for("NACA0012", 4e6)
     a_ss = stall_loops.static_stall_deg(polars)

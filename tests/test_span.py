@@ -11,7 +11,7 @@ from flapfoil import span
 from flapfoil.case import case_from_dict, derive
 from flapfoil.models.theodorsen import garrick, theodorsen_function
 from flapfoil.runner import motion_for, run_case
-from flapfoil.span_validation import case_for, thrust_coefficient
+from flapfoil.validation.finite_span import case_for, thrust_coefficient
 
 from cli_helpers import json_of, run_cli
 

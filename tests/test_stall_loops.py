@@ -8,7 +8,8 @@ import math
 import numpy as np
 import pytest
 
-from flapfoil import stall_constants, stall_loops as sl
+from flapfoil import stall_constants
+from flapfoil.validation import stall_loops as sl
 from flapfoil.case import Case, derive
 from flapfoil.runner import simulate_foil
 

@@ -96,7 +96,7 @@ def test_setup_of_carries_root():
 def test_lifting_line_against_uvlm_fast_subset(ar, k):
     # The fast subset of docs/finite_span.md's table: Theodorsen (inviscid) with span_effects =
     # "lifting-line" within 15 % of the UVLM (coarse grid here; the table uses 40 steps, 8 x 4A panels).
-    from flapfoil.span_validation import case_for, thrust_coefficient
+    from flapfoil.validation.finite_span import case_for, thrust_coefficient
 
     ref = thrust_coefficient(case_for("uvlm", ar, k, uvlm={**COARSE, "spanwise_panels": max(6, 2 * ar)}))
     ll = thrust_coefficient(case_for("theodorsen", ar, k, "lifting-line"))

@@ -7,7 +7,7 @@ import subprocess
 import sys
 
 
-from flapfoil import validation
+from flapfoil.validation import experiments as validation, theory
 
 
 def test_experiments_carry_their_source():
@@ -22,15 +22,15 @@ def test_experiments_carry_their_source():
 
 def test_garrick_point_is_inviscid_theory():
     # Garrick's efficiency of a propulsive heave + pitch lies in (0, 1) and thrust grows with St.
-    ct = [validation.garrick_point(validation.case_at(st, 15.0))[0] for st in (0.2, 0.3, 0.4)]
-    eta = validation.garrick_point(validation.case_at(0.3, 15.0))[1]
+    ct = [theory.garrick_point(validation.case_at(st, 15.0))[0] for st in (0.2, 0.3, 0.4)]
+    eta = theory.garrick_point(validation.case_at(0.3, 15.0))[1]
     assert ct[0] < ct[1] < ct[2] and 0.0 < eta < 1.0
 
 
 def test_failing_model_is_reported_not_skipped():
     sweep = validation.sweep_model("no-such-model", steps_per_cycle=16)
     assert sweep.error and "no-such-model" in sweep.error
-    text = validation.report({"no-such-model": sweep}, validation.sweep_garrick(), [], {}, "v.png")
+    text = validation.report({"no-such-model": sweep}, theory.sweep_garrick(), [], {}, "v.png")
     assert "## Model failures" in text and "no-such-model" in text
 
 

@@ -22,8 +22,9 @@ def validate(out: Optional[Path] = typer.Option(None, "--out", help="folder for 
              polars: str = typer.Option("neuralfoil", "--polars", help="neuralfoil, xfoil or a CSV polar file")):
     """Write a validation report (Markdown + figures) comparing every model with theory and experiments;
     with dynamic-stall, also its measured-loop section (rms errors, dynamic_stall_loops.png)."""
-    from .. import validation as v
     from ..models import fast_models
+    from ..validation import experiments as v
+    from ..validation import theory
 
     if against not in (None, "cfd"):
         raise InputError(f"--against: {against!r} unknown; allowed: cfd")
@@ -51,11 +52,11 @@ def validate(out: Optional[Path] = typer.Option(None, "--out", help="folder for 
             results[name] = v.sweep_model(name, steps, polars, progress=lambda: bar.advance(task))
             gains[name] = v.default_case_gains(name)
             bar.update(task, completed=(names.index(name) + 1) * (points + 1))
-    garrick = v.sweep_garrick()
+    garrick = theory.sweep_garrick()
     v.figure(results, garrick, experiments, folder / "validation.png")
     stall_lines = None
     if "dynamic-stall" in names:
-        from .. import stall_loops
+        from ..validation import stall_loops
 
         loops = stall_loops.compare()
         stall_loops.figure(loops, folder / "dynamic_stall_loops.png")
@@ -76,22 +77,23 @@ def against_cfd(names: list[str], out: Path | None):
     from rich.table import Table
 
     from ..cfd import reference
+    from ..validation import cfd
 
     rows = reference.load()
     with Progress(transient=True) as bar:
         task = bar.add_task("fast models vs cfd", total=len(rows) * len(names))
-        entries = reference.compare(rows, names, progress=lambda: bar.advance(task))
-    errors = reference.errors(entries)
+        entries = cfd.compare(rows, names, progress=lambda: bar.advance(task))
+    errors = cfd.errors(entries)
     table = Table(title=f"fast models against the CFD reference set ({len(rows)} points, both foils); "
                         "rms error (mean model / cfd)")
     for column in ("model", "C_T", "efficiency", "thrust gain"):
         table.add_column(column, justify="left" if column == "model" else "right", no_wrap=column == "model")
     first = next(iter(errors.values()))
-    table.add_row("(CFD rms value)", *(f"{first[k + '_cfd_rms']:.3f}" for k in reference.KEYS))
+    table.add_row("(CFD rms value)", *(f"{first[k + '_cfd_rms']:.3f}" for k in cfd.KEYS))
     for name, e in errors.items():
-        table.add_row(name, *(f"{e[k + '_rms_error']:.3f} ({e[k + '_mean_ratio']:.2f})" for k in reference.KEYS))
+        table.add_row(name, *(f"{e[k + '_rms_error']:.3f} ({e[k + '_mean_ratio']:.2f})" for k in cfd.KEYS))
     Console().print(table)
     if out is not None:
         folder = out_dir(out)
-        write_atomic(folder / "report_cfd.md", reference.report(rows, entries, errors))
+        write_atomic(folder / "report_cfd.md", cfd.report(rows, entries, errors))
         typer.echo(str(folder / "report_cfd.md"))

@@ -7,8 +7,8 @@ from __future__ import annotations
 
 import math
 
-from .case import Case, case_from_dict, derive
-from .runner import simulate_foil
+from ..case import Case, case_from_dict, derive
+from ..runner import simulate_foil
 
 STROUHAL = 0.3
 #: inviscid settings and resolution of each model in the validation
@@ -34,7 +34,7 @@ def case_for(model: str, aspect_ratio: float, k: float, span_effects: str = "non
 
 def thrust_coefficient(case: Case) -> float:
     """Mean C_T of the case's symmetric foil over its measured cycles."""
-    from . import metrics
+    from .. import metrics
 
     d = derive(case)
     h = simulate_foil(case, "symmetric", None, case.simulation.model, d)

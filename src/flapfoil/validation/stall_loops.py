@@ -124,8 +124,8 @@ def load_loops() -> tuple[Loop, ...]:
 @lru_cache(maxsize=4)
 def polars_for(section: str, reynolds: float):
     """NeuralFoil polar table of one symmetric section at one Re (flapfoil's polar pipeline)."""
-    from .polars import Polars, build_table
-    from .sections import MorphingFamily
+    from ..polars import Polars, build_table
+    from ..sections import MorphingFamily
 
     return Polars(build_table(MorphingFamily.from_names(section, section), [reynolds]), reynolds)
 
@@ -133,9 +133,9 @@ def polars_for(section: str, reynolds: float):
 @lru_cache(maxsize=4)
 def supplied_polars_for(section: str, reynolds: float):
     """The static table packaged with a section's loops (SUPPLIED_POLARS), as a polar table."""
-    from .polars import Polars
-    from .polars.csv_source import load_csv_table
-    from .sections import MorphingFamily
+    from ..polars import Polars
+    from ..polars.csv_source import load_csv_table
+    from ..sections import MorphingFamily
 
     with resources.as_file(resources.files("flapfoil").joinpath(DATA, SUPPLIED_POLARS[section])) as path:
         return Polars(load_csv_table(str(path), MorphingFamily.from_names(section, section)), reynolds)
@@ -143,7 +143,7 @@ def supplied_polars_for(section: str, reynolds: float):
 
 def static_stall_deg(polars) -> float:
     """The polar's static stall angle (largest Cl in the source's range), deg."""
-    from .stall_constants import family_constants
+    from ..stall_constants import family_constants
 
     levels, consts = family_constants(polars)
     return math.degrees(consts[levels.size // 2].alpha_ss_pos)
@@ -167,7 +167,7 @@ def pairwise_rms(curves) -> np.ndarray:
 
 def pitch_motion(loops, steps: int = STEPS):
     """Pure pitch about c/4 at U = 1 m/s, c = 1 m, one cycle per loop (cases along axis 0)."""
-    from .kinematics import MotionParameters, sample_motion
+    from ..kinematics import MotionParameters, sample_motion
 
     k = np.array([lp.k for lp in loops])
     zeros = np.zeros_like(k)
@@ -180,9 +180,9 @@ def pitch_motion(loops, steps: int = STEPS):
 def simulate_loops(loops, model: str, steps: int = STEPS, polars=polars_for, options: dict | None = None) -> list:
     """History of each loop (one cycle, phase 2 pi n / steps) through a registered model on
     polars(section, reynolds), with `options` in its case table (a model without one takes none)."""
-    from . import models
-    from .case import Setup
-    from .extensions import TABLES
+    from .. import models
+    from ..case import Setup
+    from ..extensions import TABLES
 
     out: list = [None] * len(loops)
     table = models.options_table(model)

@@ -1,5 +1,5 @@
-"""Validation of every registered model against Theodorsen/Garrick theory and experiments
-(the dynamic-stall model also against measured pitching loops: flapfoil.stall_loops).
+"""Every fast model against oscillating-foil experiments, with Garrick's theory beside them
+(validation.theory; the dynamic-stall model also against measured pitching loops: validation.stall_loops).
 
 Runs the NACA 0012 (symmetric foil) of Anderson et al. (1998) / Read et al. (2003) kinematics:
 h0/c = 0.75, Psi = 90 deg, pivot at 1/3 chord, Re = 40 000, C_T and efficiency over St for
@@ -18,11 +18,11 @@ from importlib import resources
 
 import numpy as np
 
-from . import models
-from .case import case_from_dict, derive
-from .errors import InputError
-from .metrics import cycle_metrics
-from .runner import model_polars, run_case, simulate_foil
+from .. import models
+from ..case import case_from_dict, derive
+from ..errors import InputError
+from ..metrics import cycle_metrics
+from ..runner import model_polars, run_case, simulate_foil
 
 STROUHAL = (0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45)
 ALPHA_MAX_DEG = (15.0, 20.0, 35.0)
@@ -47,18 +47,6 @@ def case_at(strouhal, alpha_max_deg, steps_per_cycle=64, cycles=2, settle_cycles
     data["simulation"] = {"steps_per_cycle": steps_per_cycle, "cycles": cycles,
                           "settle_cycles": settle_cycles, "polars": polars}
     return case_from_dict(data, "validation")
-
-
-def garrick_point(case):
-    """Garrick's inviscid C_T and efficiency for the case's harmonic heave + pitch."""
-    from .models.theodorsen import garrick
-
-    d = derive(case)
-    psi = math.radians(case.motion.phase_deg)
-    omega = 2 * math.pi * d.frequency_hz
-    g = garrick(omega, case.flow.speed, case.foil.chord, case.foil.pivot,
-                -1j * d.heave_amplitude * np.exp(-1j * psi), -1j * d.pitch_amplitude)
-    return float(g["thrust_coefficient"]), float(g["efficiency"])
 
 
 @dataclass
@@ -90,17 +78,6 @@ def sweep_model(model, steps_per_cycle=64, polars="neuralfoil", progress=None) -
                     progress()
     except Exception as err:  # noqa: BLE001  (reported in the validation report)
         out.error = f"{type(err).__name__}: {err}\n{traceback.format_exc(limit=3)}"
-    return out
-
-
-def sweep_garrick() -> Sweep:
-    out = Sweep()
-    for a in ALPHA_MAX_DEG:
-        for st in STROUHAL:
-            try:
-                out.ct[a, st], out.eta[a, st] = garrick_point(case_at(st, a))
-            except InputError:
-                out.ct[a, st] = out.eta[a, st] = float("nan")
     return out
 
 
