@@ -17,11 +17,12 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
 from . import kinematics
+from .case_table import CaseTable
 from .errors import InputError
 
 
-class _Table(BaseModel):
-    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, validate_assignment=True)
+class _Table(CaseTable):
+    model_config = ConfigDict(validate_assignment=True)
 
 
 class Flow(_Table):
@@ -198,6 +199,22 @@ def field_value(case: Case, path: str, values: dict | None = None):
     return getattr(getattr(case, table), key)
 
 
+def field_type(path: str):
+    """The type of a dotted case key's field ("simulation.cycles" -> int; nested tables too,
+    "servos.heave.mass_kg"), or None where the case has no such field."""
+    from .extensions import TABLES
+
+    table, *names = path.split(".")
+    info = Case.model_fields.get(table)
+    kind = info.annotation if info is not None else TABLES.get(table)
+    for name in names:
+        info = getattr(kind, "model_fields", {}).get(name)
+        if info is None:
+            return None
+        kind = info.annotation
+    return kind if names else None
+
+
 def derive_batch(case: Case, values: dict | None = None, n: int | None = None) -> tuple[Derived, np.ndarray]:
     """`derive` for n points at once: the case with some float fields replaced by (n,)
     arrays (`values`, dotted paths; which member of each pair is given is the case's).
@@ -311,9 +328,22 @@ def _format_error(err: ValidationError) -> str:
     return f"{loc}: {msg}{shown}" if loc else f"{msg}{shown}"
 
 
+def _plain(value):
+    """numpy scalars as the Python values of their type (np.int64 -> int, np.float64 -> float,
+    np.bool_ -> bool), through nested tables and lists, so the strict tables judge a value by
+    its type, not by the library that made it."""
+    if isinstance(value, dict):
+        return {k: _plain(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_plain(v) for v in value]
+    return value.item() if isinstance(value, np.generic) else value
+
+
 def case_from_dict(data: dict, source: str = "case") -> Case:
+    """A validated case from nested tables; bad input (a value outside its range or not of its
+    field's type: strict, case_table.CaseTable) is an InputError naming the field."""
     try:
-        case = Case.model_validate(data)
+        case = Case.model_validate(_plain(data))
     except ValidationError as err:
         raise InputError(f"{source}: {_format_error(err)}") from None
     return case
@@ -412,5 +442,6 @@ def as_json(case: Case) -> dict:
     return case.model_dump(mode="json")
 
 
-__all__ = ["Case", "Flow", "Foil", "Motion", "Simulation", "Derived", "derive", "derive_batch", "field_value", "load_case",
-           "case_from_dict", "read_toml", "motion_parameters", "Setup", "setup_of", "defaults_toml", "as_json"]
+__all__ = ["Case", "Flow", "Foil", "Motion", "Simulation", "Derived", "derive", "derive_batch", "field_value",
+           "field_type", "load_case", "case_from_dict", "read_toml", "motion_parameters", "Setup", "setup_of",
+           "defaults_toml", "as_json"]

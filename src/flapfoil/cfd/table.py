@@ -4,13 +4,14 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import Field
+
+from ..case_table import CaseTable
 
 
-class CfdTable(BaseModel):
+class CfdTable(CaseTable):
     """Viscous CFD (OpenFOAM pimpleFoam): mesh level, MPI ranks, turbulence, time step."""
 
-    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
     mesh: Literal["coarse", "medium", "fine"] = Field("medium", description="mesh level (docs/cfd.md: cells, first cell)")
     processes: int = Field(1, ge=1, le=1024, description="MPI ranks (decomposePar + mpirun -np N)")
     turbulence: Literal["laminar", "kOmegaSST"] = Field("laminar", description="laminar, or k-omega SST (RANS)")

@@ -6,14 +6,12 @@ from __future__ import annotations
 
 import math
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import Field, model_validator
+
+from ..case_table import CaseTable
 
 
-class _Table(BaseModel):
-    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
-
-
-class Servo(_Table):
+class Servo(CaseTable):
     """One servo: linear DC-motor torque-speed line tau_avail = tau_stall (1 - |omega| / omega_0)."""
 
     stall_torque_n_m: float = Field(1.0, gt=0, le=1e4, description="stall torque at the rated voltage, N m")
@@ -45,7 +43,7 @@ def _pitch_servo():  # waterproof micro digital servo, ~2.5 kg cm, 0.12 s / 60 d
     return Servo(stall_torque_n_m=0.25, no_load_speed_rad_s=8.7, max_acceleration_rad_s2=150.0, mass_kg=0.02)
 
 
-class Servos(_Table):
+class Servos(CaseTable):
     """[servos]: the heave servo (drives the rack of the whole flipper), and one pitch and one
     camber servo per foil (they ride on the heaving carriage)."""
 
@@ -54,7 +52,7 @@ class Servos(_Table):
     camber: Servo = Field(default_factory=_pitch_servo, description="camber (tendon) servo of one foil")
 
 
-class Mechanism(_Table):
+class Mechanism(CaseTable):
     """[mechanism]: rack and pinion, carriage, pitch drive and camber tendons (example values)."""
 
     foils_per_heave: int = Field(2, ge=1, le=16, description="foils driven by the one heave rack")

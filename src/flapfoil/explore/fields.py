@@ -11,7 +11,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import get_args
 
-from ..case import PAIRS, Case, Motion
+from pydantic import TypeAdapter, ValidationError
+
+from ..case import PAIRS, Case, Motion, field_type
 
 # The paper's values of the [motion] pairs' first members (case.py: used when neither is given).
 PAIR_DEFAULTS = {"strouhal": 0.3, "heave_over_chord": 0.75, "pitch_amplitude_deg": 10.0}
@@ -63,9 +65,23 @@ def values_of(case: Case, keys: list[str]) -> dict[str, str | None]:
 
 def case_of(base: Case, values: dict, extra: dict | None = None) -> Case:
     """The base case with the inputs' texts (None or empty: not given) and extra dotted
-    keys, validated like a case file (pydantic reads "0.4" as 0.4)."""
+    keys, each read as its field's type ("0.4" -> 0.4, "2" -> 2), then validated like a
+    case file."""
     given = {k: v for k, v in values.items() if v not in (None, "")}
-    return base.replace(**{**(extra or {}), **given})
+    return base.replace(**{k: typed(k, v) for k, v in {**(extra or {}), **given}.items()})
+
+
+def typed(key: str, value):
+    """A text as a value of its field's type, read as pydantic reads strings ("true" -> True);
+    a text that does not read, or a key without a field, stays text, for the case's own
+    message (case tables are strict: a text is no number)."""
+    kind = field_type(key) if isinstance(value, str) else None
+    if kind is None:
+        return value
+    try:
+        return TypeAdapter(kind).validate_strings(value)
+    except ValidationError:
+        return value
 
 
 def query_of(base: Case, values: dict, extra: dict | None = None) -> dict[str, str]:

@@ -34,16 +34,16 @@ from __future__ import annotations
 from typing import Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import Field
 
+from ..case_table import CaseTable
 from ..forces import actuator_power, pivot_moment_coefficient, project, projection_angle
 from ..history import History
 
 
-class DynamicStallTable(BaseModel):
+class DynamicStallTable(CaseTable):
     """Leishman-Beddoes dynamic stall: time constants (half chords) and overrides."""
 
-    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
     a1: float = Field(0.165, gt=0, lt=1, description="Wagner coefficient A1 (Jones 1940)")
     a2: float = Field(0.335, gt=0, lt=1, description="Wagner coefficient A2 (Jones 1940)")
     b1: float = Field(0.0455, gt=0, le=10, description="Wagner exponent b1, per half chord (Jones 1940)")

@@ -14,8 +14,9 @@ from dataclasses import replace
 from typing import Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, field_validator
+from pydantic import Field, field_validator
 
+from ..case_table import CaseTable
 from ..errors import InputError
 from ..thin_airfoil import family_of
 
@@ -24,10 +25,9 @@ ADDED_MASS_IN_LOADS = True   # its pressure loads hold the added mass unsplit (f
 PROGRESS_STEPS = 400
 
 
-class PanelTable(BaseModel):
+class PanelTable(CaseTable):
     """Panel method options (docs/panel.md)."""
 
-    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
     panels: int = Field(100, ge=20, le=2000, description="panels on the surface (even)")
     wake: Literal["free", "prescribed"] = Field("free", description="free: vortex blobs move with the local flow; prescribed: with U")
     viscous_correction: bool = Field(True, description="add skin-friction drag (friction)")

@@ -23,8 +23,9 @@ import sys
 from typing import Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import Field
 
+from ..case_table import CaseTable
 from ..errors import InputError
 from ..forces import actuator_power, lift_drag
 from ..history import History
@@ -35,10 +36,9 @@ THREE_DIMENSIONAL = True   # span_effects never applies (flapfoil.span)
 SINE_TOLERANCE = 1e-9
 
 
-class UvlmTable(BaseModel):
+class UvlmTable(CaseTable):
     """PteraSoftware unsteady vortex-lattice options (docs/finite_span.md)."""
 
-    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
     steps_per_cycle: int = Field(40, ge=8, le=400, description="UVLM time steps per cycle")
     chordwise_panels: int = Field(8, ge=2, le=40, description="panels along the chord")
     spanwise_panels: int | None = Field(

@@ -5,13 +5,14 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import Field
+
+from ..case_table import CaseTable
 
 
-class RigTable(BaseModel):
+class RigTable(CaseTable):
     """Measured rig data: column names, units, filtering, cycle detection, limits."""
 
-    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
     columns: dict[str, str] = Field(default_factory=dict, description="channel -> CSV column, e.g. thrust = 'Fx_N'")
     units: dict[str, str] = Field(default_factory=dict, description="channel -> unit, e.g. thrust = 'mN'")
     foil: Literal["morphing", "symmetric"] = Field("morphing", description="which foil the run measured")

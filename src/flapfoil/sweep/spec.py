@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..case import case_from_dict, read_toml
+from ..case import case_from_dict, field_type, read_toml
 from ..errors import InputError, reject_unknown
 from . import fields
 
@@ -138,7 +138,10 @@ def _axis(path: str, raw, source: str) -> Axis:
             raise InputError(f"{field}: start and stop must be numbers, num an integer") from None
         if not (np.isfinite(start) and np.isfinite(stop)) or num < 1 or num > 1_000_000:
             raise InputError(f"{field}: need finite start/stop and 1 <= num <= 1000000")
-        return Axis(path, tuple(float(v) for v in np.linspace(start, stop, num)), (start, stop))
+        values = tuple(float(v) for v in np.linspace(start, stop, num))
+        if field_type(path) is int:   # an integer field takes integers only (case_table)
+            values = tuple(int(v) if v.is_integer() else v for v in values)
+        return Axis(path, values, (start, stop))
     raise InputError(f"{field}: must be a list of values or {{start, stop, num}}")
 
 

@@ -8,11 +8,9 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import Field, model_validator
 
-
-class _Table(BaseModel):
-    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
+from ..case_table import CaseTable
 
 
 def _pair(name, values, lo, hi):
@@ -20,7 +18,7 @@ def _pair(name, values, lo, hi):
         raise ValueError(f"{name}: give two values (foil 1, foil 2) in [{lo}, {hi}]")
 
 
-class Flipper(_Table):
+class Flipper(CaseTable):
     """[flipper]: two foils, their positions and per-foil motion parameters."""
 
     positions_m: list[list[float]] = Field([[-0.3, 0.1, -0.15], [-0.3, -0.1, -0.15]],
@@ -43,7 +41,7 @@ class Flipper(_Table):
         return self
 
 
-class Vehicle(_Table):
+class Vehicle(CaseTable):
     """[vehicle]: hull, surge, take-off and platform response."""
 
     mass_kg: float = Field(3.0, gt=0, le=1e6, description="vehicle mass, kg")

@@ -4,13 +4,14 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+from pydantic import Field, field_validator, model_validator
+
+from ..case_table import CaseTable
 
 
-class RaoTable(BaseModel):
+class RaoTable(CaseTable):
     """Tabulated heave RAO vs encounter frequency (linear interpolation, clamped ends)."""
 
-    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
     frequency_hz: list[float] = Field(min_length=2, description="ascending encounter frequencies, Hz")
     amplitude: list[float] = Field(min_length=2, description="heave amplitude / wave amplitude, >= 0")
     phase_deg: list[float] | None = Field(None, description="heave phase lead over the surface, deg (default 0)")
@@ -27,10 +28,9 @@ class RaoTable(BaseModel):
         return self
 
 
-class WavesTable(BaseModel):
+class WavesTable(CaseTable):
     """Wave-driven heave: sea state, platform heave RAO, active or passive pitch, hull drag."""
 
-    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
     kind: Literal["regular", "jonswap", "pierson-moskowitz"] = Field("regular", description="sea state")
     height_m: float = Field(0.15, ge=0, le=30, description="regular: wave height H (crest to trough), m")
     period_s: float = Field(2.0, gt=0, le=60, description="regular: wave period, s")
