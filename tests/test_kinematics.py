@@ -99,30 +99,32 @@ def test_finite_rate_schedule(tau_frac, start):
 
 @settings(max_examples=30, deadline=None)
 @given(tau_frac=st.floats(0.02, 0.45), start=st.floats(-np.pi, np.pi))
-def test_smooth_ramp_has_bounded_acceleration(tau_frac, start):
-    """The raised-cosine ramp -cos(pi u / w): same switch times and duration as the linear
-    ramp, rate pi / tau at mid-ramp (pi / 2 times the linear 2 / tau), zero rate at both
-    ends, and a finite acceleration (pi / tau)^2 at most: the rate is continuous, so its
-    change over one step is at most (pi / tau)^2 dt and halves with the step."""
+def test_smooth_ramp_has_continuous_acceleration(tau_frac, start):
+    """The cycloidal ramp: same switch times and duration as the linear ramp, rate 4 / tau at
+    mid-ramp (twice the linear 2 / tau), and rate and acceleration (at most 4 pi / tau^2) that
+    start and end at zero: the rate changes by at most 4 pi / tau^2 dt in a step, and the
+    acceleration (differenced rate) by at most 8 pi^2 / tau^3 dt, both halving with the step."""
     f = 0.2
     tau = tau_frac / f
     motions = [k.sample_motion(_params(0.1, 0.075, 0.3, 0.2, np.pi / 2, schedule="finite-rate",
                                        transition_time=tau, switch_phase=start), n, 1) for n in (4000, 8000)]
+    rate_jumps, accel_jumps = [], []
     for m in motions:
+        dt = m.t[1] - m.t[0]
         assert np.all(np.abs(m.delta) <= 1)
         moving = np.abs(m.delta) < 1
         assert np.mean(moving) == pytest.approx(2 * tau * f, abs=2e-3)
-        assert np.max(np.abs(m.delta_dot)) == pytest.approx(np.pi / tau, rel=1e-3)
+        assert np.max(np.abs(m.delta_dot)) == pytest.approx(4 / tau, rel=1e-3)
         assert np.all(m.delta_dot[~moving] == 0)
-        # delta_dot integrates to delta to second order (no corners)
-        dt = m.t[1] - m.t[0]
         rebuilt = m.delta[0] + np.concatenate([[0], np.cumsum(0.5 * (m.delta_dot[1:] + m.delta_dot[:-1]) * dt)])
-        assert np.max(np.abs(rebuilt - m.delta)) <= 2 * (np.pi / tau) ** 2 * dt**2 + 1e-9
-    # the largest jump of the rate in one step is the acceleration (pi / tau)^2 times dt: halves with dt
-    jumps = [np.max(np.abs(np.diff(m.delta_dot))) for m in motions]
-    for m, jump in zip(motions, jumps):
-        assert jump <= (np.pi / tau) ** 2 * (m.t[1] - m.t[0]) * (1 + 1e-6)
-    assert jumps[1] == pytest.approx(jumps[0] / 2, rel=0.05)
+        assert np.max(np.abs(rebuilt - m.delta)) <= 4 * np.pi / tau**2 * dt**2 + 1e-9   # no corners
+        accel = np.diff(np.append(m.delta_dot, m.delta_dot[0])) / dt                     # periodic
+        rate_jumps.append(np.max(np.abs(accel)) * dt)
+        accel_jumps.append(np.max(np.abs(np.diff(accel))))
+        assert rate_jumps[-1] <= 4 * np.pi / tau**2 * dt * (1 + 1e-6)
+        assert accel_jumps[-1] <= 8 * np.pi**2 / tau**3 * dt * (1 + 1e-3)
+    assert rate_jumps[1] == pytest.approx(rate_jumps[0] / 2, rel=0.05)
+    assert accel_jumps[1] == pytest.approx(accel_jumps[0] / 2, rel=0.1)
 
 
 def test_smooth_and_linear_ramps_switch_at_the_same_times():
@@ -130,7 +132,7 @@ def test_smooth_and_linear_ramps_switch_at_the_same_times():
     smooth = k.sample_motion(_params(0.1, 0.075, 0.3, 0.2, np.pi / 2, **base), 256, 1)
     linear = k.sample_motion(_params(0.1, 0.075, 0.3, 0.2, np.pi / 2, camber_ramp="linear", **base), 256, 1)
     np.testing.assert_array_equal(np.abs(smooth.delta) == 1, np.abs(linear.delta) == 1)
-    np.testing.assert_allclose(smooth.delta, linear.delta, atol=0.22)   # max |-cos(pi s) - (2 s - 1)| = 0.21
+    np.testing.assert_allclose(smooth.delta, linear.delta, atol=0.33)   # max |2 sin(2 pi s) / 2 pi| = 1 / pi
     with pytest.raises(ValueError, match="camber ramp"):
         k.sample_motion(_params(0.1, 0.075, 0.3, 0.2, np.pi / 2, camber_ramp="cubic", **base), 16, 1)
 

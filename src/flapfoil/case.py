@@ -60,7 +60,7 @@ class Motion(_Table):
     camber_switch_phase_deg: float | None = Field(
         None, ge=-360, le=360, description="finite-rate: phase where the -1 -> +1 ramp starts, deg (default: centred on theta = 0)")
     camber_ramp: Literal["smooth", "linear"] = Field(
-        "smooth", description="finite-rate: ramp shape, smooth (raised cosine, finite acceleration) or linear (constant rate)")
+        "smooth", description="finite-rate: ramp shape, smooth (cycloidal: rate and acceleration start and end at zero) or linear (constant rate)")
     camber_scale: float = Field(1.0, ge=0, le=1, description="|delta| the schedule reaches")
     camber_bias: float = Field(0.0, ge=-1, le=1, description="constant added to delta")
 

@@ -3,7 +3,8 @@
     h(t)     = h0 sin(2 pi f t - Psi)
     theta(t) = theta0 sin(2 pi f t) + theta_bias
     delta(t) = schedule(theta, alpha, phase)        (camber command in [-1, 1])
-               finite-rate ramps: smooth -cos(pi u / w) (default) or linear -1 + 2 u / w
+               finite-rate ramps over w: smooth (cycloidal, default) -1 + 2 (s - sin(2 pi s) / 2 pi),
+               s = u / w, or linear -1 + 2 s
     gamma    = atan(h_dot / U),  alpha = gamma - theta
 
 Every function broadcasts over leading "case" axes, so a batch of motions is one call.

@@ -41,13 +41,15 @@ def _ramp(u, width, smooth):
     """delta and d(delta)/d(phase) at phase u in [0, width) of a -1 -> +1 ramp.
 
     linear: delta = -1 + 2 u / w (constant rate: its jumps at the ends are impulses of
-    acceleration); smooth: the raised cosine delta = -cos(pi u / w), whose rate rises from
-    zero and whose acceleration stays finite, (pi / w)^2 at most."""
+    acceleration); smooth: the cycloidal cam profile delta = -1 + 2 (s - sin(2 pi s) / (2 pi)),
+    s = u / w, whose rate 2 (1 - cos 2 pi s) / w and acceleration 4 pi sin(2 pi s) / w^2 both
+    start and end at zero (a raised cosine's acceleration would still jump at the ends, and the
+    force with it)."""
     w = width if width > 0 else 1.0
     if smooth == 0.0:
         return -1.0 + 2.0 / w * u, 2.0 / w
-    a = np.pi / w
-    return -math.cos(a * u), a * math.sin(a * u)
+    a = TWO_PI / w
+    return -1.0 + 2.0 * (u / w - math.sin(a * u) / TWO_PI), 2.0 / w * (1.0 - math.cos(a * u))
 
 
 @numba.njit(inline="always")

@@ -85,8 +85,8 @@ def camber_loads(case, mech, motion, history, frequency):
     t_switch = m.camber_transition_time if m.camber_schedule == "finite-rate" else mech.camber_switch_fraction / frequency
     rotation = geo.travel / mech.camber_drum_radius_m
     k = mech.camber_drum_radius_m / mech.camber_efficiency
-    # peak drum speed: the mean rate rotation / t_switch, pi / 2 times it at mid-ramp of the smooth ramp
-    peak = math.pi / 2 if m.camber_schedule == "finite-rate" and m.camber_ramp == "smooth" else 1.0
+    # peak drum speed: the mean rate rotation / t_switch, twice it at mid-ramp of the smooth (cycloidal) ramp
+    peak = 2.0 if m.camber_schedule == "finite-rate" and m.camber_ramp == "smooth" else 1.0
     return {"geometry": geo, "moments": moments, "tension": dyn + static, "switch_time_s": t_switch,
             "rotation": rotation, "torque_dynamic": dyn * k, "torque_static": static * k,
             "speed": np.full(dyn.shape, peak * rotation / t_switch)}
