@@ -26,6 +26,7 @@ from pathlib import Path
 
 import numpy as np
 
+import flapfoil
 from flapfoil import models
 from flapfoil.case import case_from_dict, derive
 from flapfoil.cfd import reference
@@ -41,10 +42,12 @@ def _case(data: dict):
     return case_from_dict(data, "cfd run")
 
 
-def paper(mesh="medium", courant=2.0, transition=0.5, cycles=2, settle=1):
-    """The paper's case as the CFD runs it: finite-rate camber over `transition` s."""
-    return _case({"motion": {"camber_schedule": "finite-rate", "camber_transition_time": transition},
-                  "simulation": {"model": "cfd", "cycles": cycles, "settle_cycles": settle},
+def paper(mesh="medium", courant=2.0, transition=0.5, cycles=2, settle=1, ramp="linear", steps=256):
+    """The paper's case as the CFD runs it: finite-rate camber over `transition` s (the verdict's
+    runs: linear ramps; the smooth-ramp reruns say so)."""
+    return _case({"motion": {"camber_schedule": "finite-rate", "camber_transition_time": transition,
+                             "camber_ramp": ramp},
+                  "simulation": {"model": "cfd", "cycles": cycles, "settle_cycles": settle, "steps_per_cycle": steps},
                   "cfd": {"mesh": mesh, "max_courant": courant, "keep_case": True}})
 
 
@@ -125,17 +128,39 @@ def heave_case(k, h_over_c=0.05, mesh="medium"):
                   "cfd": {"mesh": mesh, "keep_case": True}})
 
 
+#: the sample points rerun on the medium mesh: low, middle and high alpha_max across St
+MEDIUM_SAMPLE = ("lhs08", "lhs26", "lhs05")
+
+
+def _one_rank(case):
+    """The case on one MPI rank (processes do not enter the result or its cache key): two
+    foils, or two runs, side by side on two cores."""
+    case.table("cfd").processes = 1
+    return case
+
+
 def plan() -> dict:
     """Every run, most important first: name -> (case, foils). The mesh and time-step study
     compares 1 settling + 1 measured cycle at every level (the issue's coarse cost target; the
     medium level's is the first measured cycle of the verdict's run, `first_cycles`); the coarse
     paper's case is also the paper's point of the reference set (the same run, cached once)."""
     runs = {"paper_medium": (paper("medium"), FOILS), "paper_coarse": (paper("coarse", cycles=1), FOILS)}
-    runs.update({f"reference_{p.name}": (p.case("coarse"), FOILS) for p in reference.POINTS})
+    runs.update({f"reference_{p.name}": (p.case("coarse"), FOILS) for p in reference.GRID})
     runs.update({"paper_coarse_transition_1s": (paper("coarse", transition=1.0, cycles=1), FOILS)})
     runs.update({f"steady_{a:g}": (steady_case(a), SYMMETRIC) for a in STEADY_ALPHA_DEG})
     runs.update({f"heave_k{k:g}": (heave_case(k), SYMMETRIC) for k in HEAVE_K})
     runs.update({"kinsey_dumas_I": (kinsey_dumas_case("I"), SYMMETRIC)})
+    # the design-space sample, rigid foils first (their case files do not depend on the camber schedule),
+    # then three of its points on the medium mesh (the mesh error of the whole set)
+    # the smooth ramp on the paper's case: the verdict's coarse run again, and its peak forces'
+    # convergence (sample interval and solver step halved)
+    runs.update({"paper_smooth_coarse": (paper("coarse", cycles=1, ramp="smooth"), FOILS),
+                 "paper_smooth_coarse_512": (paper("coarse", courant=1.0, cycles=1, ramp="smooth", steps=512), FOILS)})
+    sample = {f"reference_{p.name}": _one_rank(p.case()) for p in reference.sample()[0]}
+    runs.update({f"{name}_symmetric": (case, SYMMETRIC) for name, case in sample.items()})
+    runs.update({name: (case, FOILS) for name, case in sample.items()})
+    runs.update({f"reference_{name}_medium": (_one_rank(p.case("medium")), FOILS) for p in reference.sample()[0]
+                 if (name := p.name) in MEDIUM_SAMPLE})
     runs.update({"paper_fine": (paper("fine", cycles=1), FOILS),
                  "paper_fine_symmetric": (paper("fine", cycles=1), SYMMETRIC),   # the same run's first foil
                  "paper_coarse_co1": (paper("coarse", courant=1.0, cycles=1), SYMMETRIC),
@@ -250,17 +275,36 @@ def _cells(result) -> int:
 
 
 def write_reference(results: dict):
-    rows = [reference.row(p, results[f"reference_{p.name}"]) for p in reference.POINTS
-            if f"reference_{p.name}" in results]
+    """Upsert the finished reference runs into cfd_reference.csv (by point and mesh): rows made
+    in earlier sessions stay, with their versions and date."""
+    path = DATA / "cfd_reference.csv"
+    rows = {(r["point"], r["mesh"]): r for r in reference.load(path)} if path.exists() else {}
+    versions = _versions()
+    for p in reference.points():
+        for suffix in ("", "_medium"):
+            result = results.get(f"reference_{p.name}{suffix}")
+            if result is not None:
+                new = reference.row(p, result)
+                old = rows.get((new["point"], new["mesh"]), {})
+                rows[(new["point"], new["mesh"])] = {"versions": old.get("versions", versions),
+                                                     "date": old.get("date", time.strftime("%Y-%m-%d")), **new}
     if not rows:
         return
-    with open(DATA / "cfd_reference.csv", "w", newline="") as fh:
-        fh.write("# OpenFOAM reference set (flapfoil model cfd, laminar; mesh level in the `mesh` column).\n"
+    order = {p.name: i for i, p in enumerate(reference.points())}
+    with open(path, "w", newline="") as fh:
+        fh.write("# OpenFOAM reference set (flapfoil model cfd, laminar; mesh level in the `mesh` column,\n"
+                 "# camber ramp shape in `camber_ramp`; `versions` and `date`: what made each row).\n"
                  "# Made, extended and resumed by: python docs/cfd_runs.py run && python docs/cfd_runs.py write\n")
         writer = csv.DictWriter(fh, fieldnames=reference.COLUMNS)
         writer.writeheader()
-        for row in rows:
-            writer.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in row.items()})
+        for key in sorted(rows, key=lambda k: (order.get(k[0], len(order)), LEVELS.index(k[1]))):
+            writer.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in rows[key].items()})
+
+
+def _versions() -> str:
+    from flapfoil.cfd import mesh, openfoam
+
+    return f"flapfoil {flapfoil.__version__}; OpenFOAM {openfoam.version()}; gmsh {mesh.gmsh_module().__version__}"
 
 
 def write_validation(results: dict):

@@ -16,17 +16,39 @@ ROWS = reference.load()
 
 
 def test_the_reference_set_holds_the_whole_grid_and_the_paper_point():
-    """Every point of the grid (St 0.2 / 0.3 / 0.4 x alpha_max 15 / 25 deg and the paper's), once."""
-    names = [r["point"] for r in ROWS]
-    assert len(set(names)) == len(names) == 7
-    assert set(names) == {p.name for p in reference.POINTS} and "paper" in names
+    """Every point of the grid (St 0.2 / 0.3 / 0.4 x alpha_max 15 / 25 deg and the paper's) on the
+    coarse mesh, each stored point once per mesh, and every stored point one of the set's."""
+    keys = [(r["point"], r["mesh"]) for r in ROWS]
+    assert len(set(keys)) == len(keys)
+    assert {(p.name, "coarse") for p in reference.GRID} <= set(keys)
+    assert {name for name, _ in keys} <= {p.name for p in reference.points()}
     for r in ROWS:
+        case = reference.point_of(r).case(r["mesh"])
+        assert r["camber_ramp"] == case.motion.camber_ramp
+        assert r["heave_over_chord"] == pytest.approx(case.motion.heave_over_chord or 0.75, rel=1e-5)
         for foil in reference.FOILS:
             assert r[f"{foil}_mean_thrust_n"] > 0                      # every point is a propulsor
             # C_T and the mean thrust are the same number: T = C_T 1/2 rho U^2 c s (paper's foil)
             assert r[f"{foil}_thrust_coefficient"] == pytest.approx(
                 r[f"{foil}_mean_thrust_n"] / (0.5 * 1000 * 0.1**2 * 0.1 * 0.1), rel=1e-4)
         assert r["thrust_gain"] == pytest.approx(r["morphing_mean_thrust_n"] / r["symmetric_mean_thrust_n"], rel=1e-4)
+
+
+def test_the_design_space_sample_is_a_latin_hypercube_of_reachable_motions():
+    """The sample covers St 0.15-0.45, alpha_max 10-35 deg, h0/c 0.5-1 with one point in each
+    of n equal strata of every axis (Latin hypercube), minus the unreachable ones, each named
+    with its reason."""
+    points, skipped = reference.sample()
+    assert len(points) >= 30 and all("alpha_max" in why for why in skipped.values())
+    n = len(points) + len(skipped)
+    for key, lo, hi in (("strouhal", 0.15, 0.45), ("alpha_max_deg", 10.0, 35.0), ("heave_over_chord", 0.5, 1.0)):
+        values = [p.data["motion"][key] for p in points]
+        strata = sorted(int((v - lo) / (hi - lo) * n) for v in values)
+        assert len(set(strata)) == len(points) and 0 <= strata[0] and strata[-1] < n
+    for p in points:
+        case = p.case()
+        assert case.motion.camber_ramp == "smooth" and case.simulation.model == "cfd"
+        assert case.table("cfd").mesh == "coarse" and case.motion.phase_deg == 90.0
 
 
 def test_the_paper_point_is_the_mesh_studys_coarse_run():

@@ -27,24 +27,22 @@ def reynolds_grid(case: Case, derived: Derived) -> np.ndarray:
     return np.geomspace(re, re * v_max / case.flow.speed * 1.0001, 4)
 
 
-def case_for_model(case: Case, model: str | None = None) -> Case:
-    """The case as `model` (default: the case's) runs it: `simulation.model` set, and for a model
-    that cannot follow an instantaneous camber switch (FINITE_CAMBER_RATE) the sign-pitch
-    schedule replaced by `finite-rate`: the same switches, centred on theta = 0, ramped over
-    `motion.camber_transition_time`."""
-    model = model or case.simulation.model
-    if model not in models.MODELS:
-        raise InputError(f"simulation.model: unknown model {model!r}; allowed: {', '.join(models.MODELS)}")
+def case_for_model(case: Case, model: str | models.Model | None = None) -> Case:
+    """The case as `model` (a name or its descriptor; default: the case's) runs it: `simulation.model`
+    set, and for a model that cannot follow an instantaneous camber switch (finite_camber_rate) the
+    sign-pitch schedule replaced by `finite-rate`: the same switches, centred on theta = 0, ramped
+    over `motion.camber_transition_time`."""
+    m = models.resolve(model or case.simulation.model, "simulation.model")
     schedule = case.motion.camber_schedule
-    finite = models.trait(model, "FINITE_CAMBER_RATE", False) and schedule != "finite-rate"
-    if model == case.simulation.model and not finite:
+    finite = m.finite_camber_rate and schedule != "finite-rate"
+    if m.name == case.simulation.model and not finite:
         return case
     out = case.model_copy(deep=True)
-    out.simulation.model = model
+    out.simulation.model = m.name
     if finite:
         if schedule != "sign-pitch":
             raise InputError(f"motion.camber_schedule: {schedule!r} switches camber instantly, which model "
-                             f"{model!r} cannot follow; use 'finite-rate' (with motion.camber_transition_time)")
+                             f"{m.name!r} cannot follow; use 'finite-rate' (with motion.camber_transition_time)")
         out.motion.camber_schedule = "finite-rate"
         out.motion.camber_switch_phase_deg = None
     return out
@@ -69,16 +67,17 @@ def polars_for(case: Case, derived: Derived | None = None) -> Polars:
     return Polars(table, d.reynolds)
 
 
-def model_options(case: Case, model: str):
+def model_options(case: Case, model: str | models.Model):
     """The model's own case table (validated, defaults when absent), or None."""
-    table = models.options_table(model)
+    table = models.resolve(model).options_table
     return case.table(table) if table else None
 
 
-def model_polars(case: Case, model: str, derived: Derived | None = None) -> Polars | None:
+def model_polars(case: Case, model: str | models.Model, derived: Derived | None = None) -> Polars | None:
     """`polars_for` when the model reads a polar with the case's options, else None
-    (models.needs_polars: the one place that decides)."""
-    return polars_for(case, derived) if models.needs_polars(model, model_options(case, model)) else None
+    (Model.needs_polars: the one place that decides)."""
+    m = models.resolve(model)
+    return polars_for(case, derived) if m.needs_polars(model_options(case, m)) else None
 
 
 def motion_for(case: Case, foil: str, derived: Derived | None = None) -> kinematics.Motion:
@@ -105,7 +104,7 @@ class RunResult:
         """Aspect ratio, root and the finite-span treatment of this run (flapfoil.span)."""
         from . import span
 
-        foil, three_d = self.case.foil, getattr(models.module_of(self.model), "THREE_DIMENSIONAL", False)
+        foil, three_d = self.case.foil, models.resolve(self.model).three_dimensional
         return {"aspect_ratio": foil.span / foil.chord, "root": foil.root,
                 "effective_aspect_ratio": float(span.aspect_ratio(foil.chord, foil.span, foil.root)),
                 "span_effects": "3d-model" if three_d else self.case.simulation.span_effects,
@@ -127,15 +126,15 @@ class RunResult:
         return ds
 
 
-def simulate_foil(case: Case, foil: str, polars: Polars | None, model: str, derived: Derived) -> History:
-    simulate = models.get_model(model)
-    return simulate(setup_of(case, model_options(case, model)), motion_for(case, foil, derived), polars)
+def simulate_foil(case: Case, foil: str, polars: Polars | None, model: str | models.Model, derived: Derived) -> History:
+    m = models.resolve(model)
+    return m.simulate(setup_of(case, model_options(case, m)), motion_for(case, foil, derived), polars)
 
 
-def _simulate_foils(case: Case, foils, polars, model: str, derived: Derived) -> dict[str, History]:
+def _simulate_foils(case: Case, foils, polars, model: models.Model, derived: Derived) -> dict[str, History]:
     """The foils one after the other, or at once where the model runs external solvers and the
     machine has the cores (its `concurrent_runs(options)`; `stop()` ends the others when one fails)."""
-    module = models.module_of(model)
+    module = model.module
     concurrent = getattr(module, "concurrent_runs", None)
     workers = min(len(foils), concurrent(model_options(case, model)) if concurrent else 1)
     if workers <= 1:
@@ -149,15 +148,16 @@ def _simulate_foils(case: Case, foils, polars, model: str, derived: Derived) -> 
             raise
 
 
-def run_case(case: Case, model: str | None = None, foils: tuple[str, ...] = FOILS) -> RunResult:
+def run_case(case: Case, model: str | models.Model | None = None, foils: tuple[str, ...] = FOILS) -> RunResult:
     """Both foils of the case (or only `foils`, e.g. for a validation case that needs one)
-    through one model; metrics per foil."""
-    case = case_for_model(case, model)
-    model = case.simulation.model
+    through one model (a name or its descriptor; default: the case's), resolved once; metrics per foil."""
+    m = models.resolve(model or case.simulation.model, "simulation.model")
+    case = case_for_model(case, m)
     d = derive(case)
-    polars = model_polars(case, model, d)
-    histories = _simulate_foils(case, foils, polars, model, d)
-    return RunResult(case, d, model, histories, {foil: foil_metrics(case, foil, h, d) for foil, h in histories.items()})
+    polars = model_polars(case, m, d)
+    histories = _simulate_foils(case, foils, polars, m, d)
+    return RunResult(case, d, m.name, histories,
+                     {foil: foil_metrics(case, foil, h, d) for foil, h in histories.items()})
 
 
 def foil_metrics(case: Case, foil: str, history: History, derived: Derived) -> dict[str, float]:

@@ -257,13 +257,13 @@ def lifting_line(simulate, setup, motion, polars, added_mass_in_loads=False):
     return replace(history, power_heave=p_heave, parts=parts, extra=extra)
 
 
-def with_span_effects(simulate, module):
-    """`simulate` of a model, applying `lifting_line` when the setup asks for it (3D models
-    declare THREE_DIMENSIONAL; models whose loads hold unsplit added mass declare
-    ADDED_MASS_IN_LOADS)."""
-    if getattr(module, "THREE_DIMENSIONAL", False):
+def with_span_effects(model):
+    """The `simulate` of a model's descriptor (models.Model), applying `lifting_line` when the
+    setup asks for it (not to a 3D model; a model whose loads hold unsplit added mass declares it)."""
+    simulate = model.simulate
+    if model.three_dimensional:
         return simulate
-    inside = getattr(module, "ADDED_MASS_IN_LOADS", False)
+    inside = model.added_mass_in_loads
 
     @wraps(simulate)
     def run(setup, motion, polars, *args, **kwargs):

@@ -1,59 +1,105 @@
-"""The CFD reference set: OpenFOAM runs of the paper's motion on a grid around its case (both
+"""The CFD reference set: OpenFOAM runs of flapping motions around the paper's case (both
 foils), stored in data/cfd_reference.csv (the fast models against it: validation.cfd).
 
 Made (and extended, resuming: finished points are skipped, each run is cached) by
     python docs/cfd_runs.py run && python docs/cfd_runs.py write
-Every point is the paper's case (NACA 0012 / 6412, h0/c = 0.75, Psi = 90 deg, pivot c/3,
-Re = 1e4) at a Strouhal number and an alpha_max of the grid, or the paper's own point
-(St 0.3, theta0 = 10 deg), with the camber switches ramped over motion.camber_transition_time
-(0.5 s: the CFD cannot switch instantly; the fast models are run with the same schedule).
+Two parts, told apart by the `camber_ramp` column:
+- the grid (linear ramps over 0.5 s): the paper's case (NACA 0012 / 6412, h0/c = 0.75,
+  Psi = 90 deg, pivot c/3, Re = 1e4) at St 0.2 / 0.3 / 0.4 x alpha_max 15 / 25 deg, and the
+  paper's own point (St 0.3, theta0 = 10 deg);
+- the design-space sample (smooth ramps over a tenth of the period): the Latin hypercube of
+  data/cfd_reference_sweep.toml over St, alpha_max and h0/c, points `lhsNN` (NN: the sweep's
+  point index; points whose alpha_max the heave cannot reach are left out).
+The CFD cannot switch camber instantly; the fast models are run with the same schedule.
 """
 
 from __future__ import annotations
 
 import csv
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from functools import cache
 from importlib import resources
 from pathlib import Path
 
-from ..case import Case, case_from_dict
+from ..case import Case, case_from_dict, derive
+from ..errors import InputError
 
 GRID_STROUHAL = (0.2, 0.3, 0.4)
 GRID_ALPHA_MAX_DEG = (15.0, 25.0)
 FILE = "data/cfd_reference.csv"
+SWEEP = "data/cfd_reference_sweep.toml"
 FOILS = ("symmetric", "morphing")
 METRICS = ("thrust_coefficient", "efficiency", "mean_thrust_n", "mean_power_w", "peak_vertical_n")
-COLUMNS = ("point", "strouhal", "alpha_max_deg", "theta0_deg", "mesh", "cycles", "settle_cycles",
-           "transition_time_s", *(f"{foil}_{m}" for foil in FOILS for m in METRICS), "thrust_gain")
+COLUMNS = ("point", "strouhal", "alpha_max_deg", "theta0_deg", "heave_over_chord", "mesh", "cycles",
+           "settle_cycles", "camber_ramp", "transition_time_s",
+           *(f"{foil}_{m}" for foil in FOILS for m in METRICS), "thrust_gain", "versions", "date")
+TEXT_COLUMNS = ("point", "mesh", "camber_ramp", "versions", "date")
 
 
 @dataclass(frozen=True)
 class Point:
+    """One reference motion: its case tables (model cfd, coarse mesh, 1 + 1 cycles unless said)."""
+
     name: str
-    strouhal: float
-    alpha_max_deg: float | None = None     # None: the paper's theta0 = 10 deg
+    data: dict = field(hash=False)
 
-    def case(self, mesh: str = "coarse", cycles: int = 1, settle_cycles: int = 1) -> Case:
-        motion = {"strouhal": self.strouhal, "camber_schedule": "finite-rate"}
-        if self.alpha_max_deg is not None:
-            motion["alpha_max_deg"] = self.alpha_max_deg
-        return case_from_dict({"motion": motion, "simulation": {"model": "cfd", "cycles": cycles,
-                                                                "settle_cycles": settle_cycles},
-                               "cfd": {"mesh": mesh}}, f"reference point {self.name}")
+    def case(self, mesh: str | None = None, cycles: int | None = None, settle_cycles: int | None = None) -> Case:
+        data = {table: dict(keys) for table, keys in self.data.items()}
+        for table, key, value in (("cfd", "mesh", mesh), ("simulation", "cycles", cycles),
+                                  ("simulation", "settle_cycles", settle_cycles)):
+            if value is not None:
+                data.setdefault(table, {})[key] = value
+        return case_from_dict(data, f"reference point {self.name}")
 
 
-POINTS = (Point("paper", 0.3),) + tuple(Point(f"St{st:g}_a{a:g}", st, a)
-                                        for st in GRID_STROUHAL for a in GRID_ALPHA_MAX_DEG)
+def _grid_point(name: str, strouhal: float, alpha_max_deg: float | None = None) -> Point:
+    motion = {"strouhal": strouhal, "camber_schedule": "finite-rate", "camber_ramp": "linear",
+              "camber_transition_time": 0.5}
+    if alpha_max_deg is not None:              # None: the paper's theta0 = 10 deg
+        motion["alpha_max_deg"] = alpha_max_deg
+    return Point(name, {"motion": motion, "simulation": {"model": "cfd", "cycles": 1, "settle_cycles": 1},
+                        "cfd": {"mesh": "coarse"}})
+
+
+GRID = (_grid_point("paper", 0.3),) + tuple(_grid_point(f"St{st:g}_a{a:g}", st, a)
+                                            for st in GRID_STROUHAL for a in GRID_ALPHA_MAX_DEG)
+
+
+@cache
+def sample() -> tuple[tuple[Point, ...], dict[str, str]]:
+    """The design-space points of the reference sweep that can run, and name -> reason for
+    those that cannot (an unreachable alpha_max)."""
+    from ..sweep.spec import case_data, load_spec
+
+    with resources.as_file(resources.files("flapfoil").joinpath(SWEEP)) as path:
+        spec = load_spec(path)
+    values = spec.point_values()
+    points, skipped = [], {}
+    for i in range(spec.size):
+        point = Point(f"lhs{i:02d}", case_data(spec.base, {p: v[i] for p, v in values.items()}))
+        try:
+            derive(point.case())
+        except InputError as err:
+            skipped[point.name] = str(err)
+            continue
+        points.append(point)
+    return tuple(points), skipped
+
+
+def points() -> tuple[Point, ...]:
+    """Every point of the reference set: the grid, then the design-space sample."""
+    return GRID + sample()[0]
 
 
 def row(point: Point, result) -> dict:
-    """A CSV row of a finished `runner.RunResult`."""
+    """A CSV row of a finished `runner.RunResult` (without its `versions` and `date`)."""
     case, d = result.case, result.derived
-    out = {"point": point.name, "strouhal": point.strouhal, "alpha_max_deg": math.degrees(d.alpha_max),
-           "theta0_deg": math.degrees(d.pitch_amplitude), "mesh": case.table("cfd").mesh,
-           "cycles": case.simulation.cycles, "settle_cycles": case.simulation.settle_cycles,
-           "transition_time_s": case.motion.camber_transition_time, "thrust_gain": result.thrust_gain}
+    out = {"point": point.name, "strouhal": d.strouhal, "alpha_max_deg": math.degrees(d.alpha_max),
+           "theta0_deg": math.degrees(d.pitch_amplitude), "heave_over_chord": d.heave_amplitude / case.foil.chord,
+           "mesh": case.table("cfd").mesh, "cycles": case.simulation.cycles,
+           "settle_cycles": case.simulation.settle_cycles, "camber_ramp": case.motion.camber_ramp,
+           "transition_time_s": transition_time(case, d), "thrust_gain": result.thrust_gain}
     for foil in FOILS:
         out.update({f"{foil}_{m}": result.metrics[foil][m] for m in METRICS})
     return out
@@ -64,9 +110,15 @@ def load(path: Path | None = None) -> list[dict]:
     text = path.read_text() if path else resources.files("flapfoil").joinpath(FILE).read_text()
     rows = []
     for r in csv.DictReader(line for line in text.splitlines() if not line.startswith("#")):
-        rows.append({k: (v if k in ("point", "mesh") else float(v)) for k, v in r.items()})
+        rows.append({k: (v if k in TEXT_COLUMNS else float(v)) for k, v in r.items()})
     return rows
 
 
 def point_of(r: dict) -> Point:
-    return next(p for p in POINTS if p.name == r["point"])
+    return next(p for p in points() if p.name == r["point"])
+
+
+def transition_time(case: Case, d) -> float:
+    """The camber transition time the case runs with (its default: a tenth of the period)."""
+    tau = case.motion.camber_transition_time
+    return 0.1 / d.frequency_hz if tau is None else tau

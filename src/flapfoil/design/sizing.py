@@ -32,9 +32,7 @@ def foil_loads(case: Case, model: str | None = None, foil: str = "morphing"):
     """(motion, history, derived) of one foil of the case, measured cycles only."""
     from .. import models
 
-    model = model or case.simulation.model
-    if model not in models.MODELS:
-        raise InputError(f"--model: unknown model {model!r}; allowed: {', '.join(models.MODELS)}")
+    model = models.resolve(model or case.simulation.model, "--model")
     d = derive(case)
     history = runner.simulate_foil(case, foil, runner.model_polars(case, model, d), model, d)
     return runner.motion_for(case, foil, d), history, d

@@ -119,9 +119,9 @@ def _thrust_loss(case, model, motion, limited, gain) -> dict:
     from .. import models
     from ..runner import model_options, model_polars
 
-    model = model or case.simulation.model
+    model = models.resolve(model or case.simulation.model)
     setup = setup_of(case, model_options(case, model))
-    simulate, polars = models.get_model(model), model_polars(case, model)
+    simulate, polars = model.simulate, model_polars(case, model)
     m = {}
     for label, mo in (("ideal", motion), ("limited", limited_motion(motion, limited, gain))):
         h = simulate(setup, mo, polars)

@@ -12,12 +12,9 @@ def model_history(case, model=None, foil="morphing"):
     """(History, Motion, Derived) of one foil of the case through a registered model."""
     from .. import models
     from ..case import derive
-    from ..errors import InputError
     from ..runner import model_polars, motion_for, simulate_foil
 
-    model = model or case.simulation.model
-    if model not in models.MODELS:
-        raise InputError(f"--model: unknown model {model!r}; allowed: {', '.join(models.MODELS)}")
+    model = models.resolve(model or case.simulation.model, "--model")
     d = derive(case)
     return simulate_foil(case, foil, model_polars(case, model, d), model, d), motion_for(case, foil, d), d
 

@@ -73,10 +73,7 @@ def _groups(points: Points, vector: set[str]):
 def _template(base: dict, fixed: dict, at: dict):
     """The group's case, validated once (vector fields at the values `at` of one point)."""
     case = case_from_dict(case_data(base, {**fixed, **at}), "point")
-    model = case.simulation.model
-    if model not in models.MODELS:
-        raise InputError(f"simulation.model: unknown model {model!r}; allowed: {', '.join(models.MODELS)}")
-    return case, model
+    return case, models.resolve(case.simulation.model, "simulation.model")
 
 
 def _subset(values: dict, idx) -> dict:
@@ -119,9 +116,8 @@ def _polar_groups(case, values, d: Derived):
 
 def _simulate(case, model, values, d: Derived, polars) -> dict[str, dict[str, np.ndarray]]:
     """Metrics of both foils at the points of `values`: {foil: {metric: (n,)}}."""
-    table = models.options_table(model)
-    options = case.table(table) if table else None
-    batch = models.get_cycle_metrics(model)
+    options = model_options(case, model)
+    batch = model.cycle_metrics
     sim = case.simulation
     n = len(d.reynolds)
     if batch is not None:
@@ -174,7 +170,7 @@ def _evaluate_group(res, rows, base, fixed, values):
     d, values = _take(d, derr == ""), _subset(values, good)
     for k, v in _derived_columns(d).items():
         res[k][rows[good]] = v
-    needed = models.needs_polars(model, model_options(case, model))
+    needed = model.needs_polars(model_options(case, model))
     for idx in _polar_groups(case, values, d):
         at = rows[good[idx]]
         di, vi = _take(d, idx), _subset(values, idx)

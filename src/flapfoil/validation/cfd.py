@@ -16,7 +16,6 @@ def compare(rows: list[dict], model_names: list[str], progress=None) -> list[dic
     out = []
     for r in rows:
         case = point_of(r).case(r["mesh"], int(r["cycles"]), int(r["settle_cycles"]))
-        case.motion.camber_transition_time = r["transition_time_s"]
         for name in model_names:
             result = run_case(case, name)
             entry = {"point": r["point"], "model": name, "thrust_gain": result.thrust_gain,

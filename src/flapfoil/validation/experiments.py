@@ -61,6 +61,7 @@ class Sweep:
 def sweep_model(model, steps_per_cycle=64, polars="neuralfoil", progress=None) -> Sweep:
     out = Sweep()
     try:
+        model = models.resolve(model)
         table = None
         for a in ALPHA_MAX_DEG:
             for st in STROUHAL:

@@ -185,12 +185,13 @@ def simulate_loops(loops, model: str, steps: int = STEPS, polars=polars_for, opt
     from ..extensions import TABLES
 
     out: list = [None] * len(loops)
-    table = models.options_table(model)
+    model = models.resolve(model)
+    table = model.options_table
     options = TABLES[table](**(options or {})) if table else None
     for key in sorted({(lp.section, lp.reynolds) for lp in loops}):
         idx = [i for i, lp in enumerate(loops) if (lp.section, lp.reynolds) == key]
         setup = Setup(density=1.0, viscosity=1.0 / key[1], chord=1.0, span=1.0, pivot=0.25, options=options)
-        h = models.get_model(model)(setup, pitch_motion([loops[i] for i in idx], steps), polars(*key))
+        h = model.simulate(setup, pitch_motion([loops[i] for i in idx], steps), polars(*key))
         for j, i in enumerate(idx):
             out[i] = {"phase": phase_grid(steps), "alpha": h.alpha[j],
                       **{c: getattr(h, c)[j] for c in COEFFICIENTS}}

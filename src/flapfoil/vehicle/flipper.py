@@ -63,12 +63,10 @@ class Flipper:
     def __init__(self, case: Case, model: str | None = None, polars=None, foil: str = "morphing"):
         from ..runner import model_options, model_polars
 
-        model = model or case.simulation.model
-        if model not in models.MODELS:
-            raise InputError(f"--model: unknown model {model!r}; allowed: {', '.join(models.MODELS)}")
+        model = models.resolve(model or case.simulation.model, "--model")
         self.case, self.table = case, case.table("flipper")
         self.params = motion_parameters(case, schedule="none" if foil == "symmetric" else None)
-        self.simulate = models.get_model(model)
+        self.simulate = model.simulate
         self.setup = setup_of(case, model_options(case, model))
         self.polars = polars if polars is not None else model_polars(case, model)
         self.positions = np.array(self.table.positions_m, dtype=float)

@@ -16,7 +16,6 @@ from scipy import integrate, interpolate, optimize
 
 from .. import kinematics, models
 from ..case import Case, derive, motion_parameters, setup_of
-from ..errors import InputError
 from ..polars import Polars, build_table
 from ..runner import model_options
 from ..sections import section_family
@@ -42,14 +41,12 @@ class SpeedModel:
     """Cycle means of one foil versus forward speed, for given motion parameters."""
 
     def __init__(self, case: Case, model: str | None = None, max_speed: float | None = None):
-        model = model or case.simulation.model
-        if model not in models.MODELS:
-            raise InputError(f"--model: unknown model {model!r}; allowed: {', '.join(models.MODELS)}")
+        model = models.resolve(model or case.simulation.model, "--model")
         self.case = case
         self.max_speed = max_speed or case.table("vehicle").max_speed_m_s
         options = model_options(case, model)
-        self.table = polar_table(case, self.max_speed) if models.needs_polars(model, options) else None
-        self.simulate = models.get_model(model)
+        self.table = polar_table(case, self.max_speed) if model.needs_polars(options) else None
+        self.simulate = model.simulate
         self.setup = setup_of(case, options)
 
     def params(self, foil: str):
