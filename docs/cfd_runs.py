@@ -6,12 +6,16 @@ docs/figures/.
 
     python docs/cfd_runs.py run [NAME ...]   # run the plan (or the named runs), most important first
     python docs/cfd_runs.py write            # data files from every finished run (instant)
-    python docs/cfd_runs.py status           # which runs are finished
+    python docs/cfd_runs.py status           # which runs are finished, which are still to run
 
 The plan: the paper's case at the medium mesh (the verdict), at the coarse one, the reference
-set (St 0.2/0.3/0.4 x alpha_max 15/25 deg + the paper's point, coarse), the validation cases
+grid (St 0.2/0.3/0.4 x alpha_max 15/25 deg + the paper's point, coarse), the validation cases
 (steady NACA 0012, small-amplitude heave against Garrick, Kinsey & Dumas' power extraction),
-the fine mesh, the medium mesh at half the time step (Co 1) and a second camber transition time.
+the smooth-ramp paper's case (256 and 512 steps a cycle), the reference set's design-space
+sample (31 Latin-hypercube points, rigid foils first, three of them again on the medium mesh),
+the fine mesh, and the coarse mesh at half the time step (Co 1). The verdict's and the grid's
+runs use linear camber ramps, as when they were made; their results are stored in data/, and
+`status` counts them as such.
 """
 
 from __future__ import annotations
@@ -199,6 +203,24 @@ def finished(case, foils=FOILS) -> bool:
     return all(solve.cached(job) for foil in foils for job in cfd.jobs(setup, motion_for(c, foil, d)))
 
 
+def status():
+    """Every run of the plan, finished or still to run (the list a later session resumes), and
+    the sample points that cannot run."""
+    stored = {f"reference_{r['point']}" + ("" if r["mesh"] == "coarse" else f"_{r['mesh']}")
+              for r in reference.load(DATA / "cfd_reference.csv")}
+    for file, runs in (("cfd_verdict.json", VERDICT_RUNS), ("cfd_validation.json", VALIDATION_RUNS)):
+        stored |= set(runs) if (DATA / file).exists() else set()
+    missing = []
+    for name, (case, foils) in plan().items():
+        done = finished(case, foils)
+        kept = name in stored or (name.endswith("_symmetric") and name[:-len("_symmetric")] in stored)
+        print(f"{name:36s} {'finished' if done else 'stored' if kept else 'to run'}")
+        missing += [] if done or kept else [name]
+    for name, why in reference.sample()[1].items():
+        print(f"reference_{name:26s} skipped: {why}")
+    print(f"{len(missing)} still to run: python docs/cfd_runs.py run {' '.join(missing)}" if missing else "all finished")
+
+
 def run(names):
     """The named runs in the order given (all of the plan, in its order, when none is named)."""
     runs = plan()
@@ -213,11 +235,26 @@ def run(names):
         print(f"{name}: {gain}{time.perf_counter() - start:.0f} s", flush=True)
 
 
+#: the runs behind each data file but the reference set (which is upserted row by row)
+VERDICT_RUNS = ("paper_medium", "paper_coarse", "paper_coarse_transition_1s", "paper_fine", "paper_fine_symmetric",
+                "paper_coarse_co1", "paper_coarse_co1_morphing")
+VALIDATION_RUNS = (*(f"steady_{a:g}" for a in STEADY_ALPHA_DEG), *(f"heave_k{k:g}" for k in HEAVE_K),
+                   *(f"kinsey_dumas_{name}" for name in KINSEY_DUMAS))
+
+
 def write():
+    """The data files from the finished runs: the reference set's rows as they finish; the
+    verdict and the validation file only when all of their runs are here (a machine that has
+    run only some of them keeps the stored files)."""
     results = {name: run_case(case, "cfd", foils) for name, (case, foils) in plan().items() if finished(case, foils)}
-    write_verdict(results)
     write_reference(results)
-    write_validation(results)
+    for name, runs, writer in (("cfd_verdict.json", VERDICT_RUNS, write_verdict),
+                               ("cfd_validation.json", VALIDATION_RUNS, write_validation)):
+        missing = [r for r in runs if r not in results]
+        if missing:
+            print(f"{name} kept: {len(missing)} of its runs not finished here ({', '.join(missing)})")
+        else:
+            writer(results)
 
 
 def write_verdict(results: dict):
@@ -362,5 +399,4 @@ if __name__ == "__main__":
     elif command == "write":
         write()
     else:
-        for name, (case, foils) in plan().items():
-            print(f"{name:32s} {'finished' if finished(case, foils) else '-'}")
+        status()
