@@ -108,12 +108,7 @@ def _limit(ax, rich: dict, scale: float):
         ax.plot([0, 0], ends, "k-", lw=3, alpha=0.5, label="extrapolated, order 1-2 (not converging)")
 
 
-def reference_scatter():
-    path = DATA / "cfd_reference.csv"
-    if not path.exists():
-        return
-    rows = reference.load(path)
-    entries = cfd.compare(rows, list(FAST))
+def reference_scatter(rows, entries):
     fig, axes = plt.subplots(1, 2, figsize=(10, 4.5))
     for name, marker in zip(FAST, "osD^"):
         es = [e for e in entries if e["model"] == name]
@@ -135,6 +130,43 @@ def reference_scatter():
     fig.suptitle(f"Fast models against the CFD reference set ({len(rows)} points; filled: morphing)", fontsize=10)
     fig.tight_layout()
     fig.savefig(FIGURES / "cfd_reference.png", dpi=110)
+    plt.close(fig)
+
+
+#: the error maps: relative errors of C_T and of the peak vertical force, absolute of the gain
+MAP_QUANTITIES = (("symmetric_thrust_coefficient", "C_T sym", True), ("morphing_thrust_coefficient", "C_T morph", True),
+                  ("thrust_gain", "gain", False), ("symmetric_peak_vertical_n", "peak F_y sym", True),
+                  ("morphing_peak_vertical_n", "peak F_y morph", True))
+
+
+def error_maps(entries=None):
+    """Where in the design space each fast model holds: its error against the CFD at every
+    coarse reference point over St x alpha_max (marker size: h0/c), one row per model."""
+    rows = [r for r in reference.load(DATA / "cfd_reference.csv") if r["mesh"] == "coarse"]
+    entries = entries or cfd.compare(rows, list(FAST))
+    by_point = {r["point"]: r for r in rows}
+    fig, axes = plt.subplots(len(FAST), len(MAP_QUANTITIES), figsize=(2.9 * len(MAP_QUANTITIES), 2.4 * len(FAST)),
+                             sharex=True, sharey=True, squeeze=False)
+    for i, name in enumerate(FAST):
+        es = [e for e in entries if e["model"] == name]
+        st = [by_point[e["point"]]["strouhal"] for e in es]
+        am = [by_point[e["point"]]["alpha_max_deg"] for e in es]
+        size = [30 + 120 * (by_point[e["point"]]["heave_over_chord"] - 0.5) for e in es]
+        for j, (key, label, relative) in enumerate(MAP_QUANTITIES):
+            err = np.array([e[key] / e[f"cfd_{key}"] - 1 if relative else e[key] - e[f"cfd_{key}"] for e in es])
+            ax = axes[i, j]
+            im = ax.scatter(st, am, c=err, s=size, cmap="RdBu_r", vmin=-1, vmax=1, edgecolors="k", linewidths=0.4)
+            rms = float(np.sqrt(np.mean(err**2)))
+            ax.set_title(f"{name}: {label}\n{'rel.' if relative else 'abs.'} error, rms {rms:.2f}", fontsize=7)
+            ax.grid(alpha=0.3)
+            if i == len(FAST) - 1:
+                ax.set_xlabel("St")
+            if j == 0:
+                ax.set_ylabel("alpha_max [deg]")
+    fig.colorbar(im, ax=axes, shrink=0.6, label="model - cfd (relative: model / cfd - 1)")
+    fig.suptitle(f"Fast models against the CFD over the design space ({len(rows)} coarse points; "
+                 "marker size: h0/c 0.5-1)", fontsize=9)
+    fig.savefig(FIGURES / "cfd_error_maps.png", dpi=100)
     plt.close(fig)
 
 
@@ -164,7 +196,10 @@ def main():
     FIGURES.mkdir(exist_ok=True)
     verdict_histories()
     mesh_convergence()
-    reference_scatter()
+    rows = reference.load(DATA / "cfd_reference.csv")
+    entries = cfd.compare(rows, list(FAST))
+    reference_scatter(rows, entries)
+    error_maps([e for e in entries if e["mesh"] == "coarse"])
     kinsey_dumas()
 
 

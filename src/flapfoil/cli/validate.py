@@ -86,7 +86,7 @@ def against_cfd(names: list[str], out: Path | None):
     errors = cfd.errors(entries)
     table = Table(title=f"fast models against the CFD reference set ({len(rows)} points, both foils); "
                         "rms error (mean model / cfd)")
-    for column in ("model", "C_T", "efficiency", "thrust gain"):
+    for column in ("model", "C_T", "efficiency", "thrust gain", "peak vertical [N]"):
         table.add_column(column, justify="left" if column == "model" else "right", no_wrap=column == "model")
     first = next(iter(errors.values()))
     table.add_row("(CFD rms value)", *(f"{first[k + '_cfd_rms']:.3f}" for k in cfd.KEYS))

@@ -1,6 +1,6 @@
 """The fast models against the CFD reference set (cfd.reference, data/cfd_reference.csv): each
 model on every reference point with the same motion and finite-rate camber schedule, its C_T,
-efficiency and thrust gain against the CFD's, and the rms errors per model."""
+efficiency, thrust gain and peak vertical force against the CFD's, and the rms errors per model."""
 
 from __future__ import annotations
 
@@ -18,10 +18,10 @@ def compare(rows: list[dict], model_names: list[str], progress=None) -> list[dic
         case = point_of(r).case(r["mesh"], int(r["cycles"]), int(r["settle_cycles"]))
         for name in model_names:
             result = run_case(case, name)
-            entry = {"point": r["point"], "model": name, "thrust_gain": result.thrust_gain,
+            entry = {"point": r["point"], "mesh": r["mesh"], "model": name, "thrust_gain": result.thrust_gain,
                      "cfd_thrust_gain": r["thrust_gain"]}
             for foil in FOILS:
-                for m in ("thrust_coefficient", "efficiency"):
+                for m in ("thrust_coefficient", "efficiency", "peak_vertical_n"):
                     entry[f"{foil}_{m}"] = result.metrics[foil][m]
                     entry[f"cfd_{foil}_{m}"] = r[f"{foil}_{m}"]
             out.append(entry)
@@ -30,7 +30,7 @@ def compare(rows: list[dict], model_names: list[str], progress=None) -> list[dic
     return out
 
 
-KEYS = ("thrust_coefficient", "efficiency", "thrust_gain")
+KEYS = ("thrust_coefficient", "efficiency", "thrust_gain", "peak_vertical_n")
 
 
 def errors(entries: list[dict]) -> dict[str, dict[str, float]]:
@@ -61,17 +61,18 @@ def report(rows: list[dict], entries: list[dict], table: dict) -> str:
              f"{len(rows)} OpenFOAM points (data/cfd_reference.csv), both foils; fast models on NeuralFoil polars",
              "with the same finite-rate camber schedule.", "",
              "| model | C_T rms error (model / cfd) | efficiency rms error (model / cfd) | "
-             "thrust gain rms error (model / cfd) |", "|---|---|---|---|"]
+             "thrust gain rms error (model / cfd) | peak vertical force rms error, N (model / cfd) |",
+             "|---|---|---|---|---|"]
     first = next(iter(table.values()))
-    lines.append(f"| (CFD rms value) | {first['thrust_coefficient_cfd_rms']:.3f} | {first['efficiency_cfd_rms']:.3f} "
-                 f"| {first['thrust_gain_cfd_rms']:.3f} |")
+    lines.append("| (CFD rms value) | " + " | ".join(f"{first[k + '_cfd_rms']:.3f}" for k in KEYS) + " |")
     lines += ["| " + " | ".join([n] + [f"{e[k + '_rms_error']:.3f} ({e[k + '_mean_ratio']:.2f})" for k in KEYS]) + " |"
               for n, e in table.items()]
-    lines += ["", "| point | model | C_T sym (cfd) | C_T morph (cfd) | eta sym (cfd) | eta morph (cfd) | gain (cfd) |",
-              "|---|---|---|---|---|---|---|"]
+    lines += ["", "| point | model | C_T sym (cfd) | C_T morph (cfd) | eta sym (cfd) | eta morph (cfd) | gain (cfd) "
+              "| peak vertical sym, N (cfd) | peak vertical morph, N (cfd) |", "|---|---|---|---|---|---|---|---|---|"]
     for e in entries:
         cell = lambda k: f"{e[k]:.3f} ({e['cfd_' + k]:.3f})"  # noqa: E731
         lines.append(f"| {e['point']} | {e['model']} | {cell('symmetric_thrust_coefficient')} | "
                      f"{cell('morphing_thrust_coefficient')} | {cell('symmetric_efficiency')} | "
-                     f"{cell('morphing_efficiency')} | {cell('thrust_gain')} |")
+                     f"{cell('morphing_efficiency')} | {cell('thrust_gain')} | {cell('symmetric_peak_vertical_n')} | "
+                     f"{cell('morphing_peak_vertical_n')} |")
     return "\n".join(lines) + "\n"
