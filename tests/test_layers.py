@@ -21,7 +21,7 @@ LAYERS = {
     "solvers": ["panel", "cfd"],
     "models": ["models", "runner"],
     "tools": ["validation", "api", "sweep", "design", "vehicle", "waves", "explore", "optimize", "rig",
-              "extensions"],
+              "extensions", "cfd.reference"],   # the CFD reference set: points from a sweep spec, stored runs
     "interfaces": ["cli", "__main__", "explore.app"],
 }
 #: the one sanctioned arrow up: a case validates the tables that models and tools own through
