@@ -144,6 +144,39 @@ def test_instantaneous_switch_is_limit_of_finite_rate():
     assert np.mean(m.delta != ideal.delta) < 2 / 256 + 1e-12
 
 
+@settings(max_examples=40, deadline=None)
+@given(steps=st.sampled_from([8, 16, 64, 100, 256, 360]), ramp_steps=st.integers(1, 1000),
+       switch_steps=st.one_of(st.none(), st.integers(-1000, 1000)), f=st.sampled_from([0.25, 0.2, 1.4, 1 / 3]),
+       cycles=st.integers(2, 12), ramp=st.sampled_from(["linear", "smooth"]))
+def test_finite_rate_cycles_are_identical_also_with_ramp_ends_on_the_grid(steps, ramp_steps, switch_steps, f,
+                                                                         cycles, ramp):
+    """Every cycle samples bit for bit the camber of the first, also where a ramp starts or ends
+    exactly on a sample (transition time and switch phase whole numbers of steps): the schedule
+    reads the phase within the cycle. With the phase counted over the cycles, 2 pi k carried its
+    round-off there and put a later cycle's sample on the other side of the ramp end (rate 2/tau
+    instead of 0: Theodorsen's periodic_lag refused such a case)."""
+    ramp_steps = 1 + ramp_steps % (steps // 2 - 1)               # tau in (0, T/2): whole steps
+    switch = None if switch_steps is None else k.TWO_PI * (switch_steps % (2 * steps) - steps) / steps
+    p = k.MotionParameters(speed=0.1, frequency=f, heave_amplitude=0.05, pitch_amplitude=0.3, heave_phase=np.pi / 2,
+                           schedule="finite-rate", transition_time=ramp_steps / steps / f, switch_phase=switch,
+                           camber_ramp=ramp)
+    m = k.sample_motion(p, steps, cycles)
+    for name in ("delta", "delta_dot", "h", "theta_dot"):
+        x = getattr(m, name).reshape(cycles, steps)
+        np.testing.assert_array_equal(x, np.broadcast_to(x[0], x.shape), err_msg=name)
+
+
+def test_the_issue_case_a_ramp_of_t_over_8_on_256_steps_is_periodic():
+    """St 0.25, h0 = c/2 (f = 0.25 Hz), tau = 0.5 s = T/8: both ramp ends fall on samples."""
+    p = k.MotionParameters(speed=0.1, frequency=0.25, heave_amplitude=0.05, pitch_amplitude=0.3,
+                           heave_phase=np.pi / 2, schedule="finite-rate", transition_time=0.5, camber_ramp="linear")
+    m = k.sample_motion(p, 256, 20)
+    rate = m.delta_dot.reshape(20, 256)
+    assert np.array_equal(rate, np.broadcast_to(rate[0], rate.shape))
+    # two ramps of T/8 = 32 steps; at the first sample of each, delta = -+1 and the rate counts as 0
+    assert 2 * 31 <= np.count_nonzero(rate[0]) <= 2 * 32
+
+
 def test_batch_of_finite_rate_motions_equals_each_alone():
     """Cases of different frequency, transition time and switch phase sample in one batch
     exactly as one by one (the compiled sampler has no batch-wide branches)."""

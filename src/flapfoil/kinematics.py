@@ -168,17 +168,25 @@ def _column(x):
     return np.asarray(x, dtype=float)[..., None]
 
 
-def phases(steps_per_cycle: int, n: int):
-    """Phase 2 pi f t of n samples, `steps_per_cycle` per cycle, with its sine and cosine
-    (one table shared by all cases of a batch). Every cycle gets the same sine and cosine,
-    with exact zeros at multiples of pi/2 (not +-1e-16), so the samples are exactly periodic
-    and mirror-symmetric (sign(theta) = 0 at each crossing)."""
-    phase = TWO_PI * np.arange(n) / steps_per_cycle
+def cycle_phases(steps_per_cycle: int, n: int):
+    """Phase within its cycle, in [0, 2 pi), of n samples, `steps_per_cycle` per cycle, with
+    its sine and cosine (one table shared by all cases of a batch). Every cycle gets the same
+    numbers, so the samples are exactly periodic (the camber ramps too: the phase of a later
+    cycle, 2 pi k + local, carries the round-off of 2 pi k, which at a ramp end lands a sample
+    on either side of it); sine and cosine have exact zeros at multiples of pi/2 (not +-1e-16),
+    so the samples are mirror-symmetric (sign(theta) = 0 at each crossing)."""
     local = TWO_PI * (np.arange(n) % steps_per_cycle) / steps_per_cycle
     sin, cos = np.sin(local), np.cos(local)
     sin[np.abs(sin) < 1e-12] = 0.0
     cos[np.abs(cos) < 1e-12] = 0.0
-    return phase, sin, cos
+    return local, sin, cos
+
+
+def phases(steps_per_cycle: int, n: int):
+    """Phase 2 pi f t of n samples (counting the cycles: t = phase / omega), with the sine and
+    cosine of `cycle_phases`."""
+    _, sin, cos = cycle_phases(steps_per_cycle, n)
+    return TWO_PI * np.arange(n) / steps_per_cycle, sin, cos
 
 
 def motion_constants(p: MotionParameters) -> tuple[np.ndarray, tuple]:
@@ -206,10 +214,11 @@ def sample_motion(p: MotionParameters, steps_per_cycle: int, cycles: int,
     from .kinematics_kernel import CODES, sample_kernel
 
     n = steps_per_cycle * (settle_cycles + cycles)
-    phase, sin, cos = phases(steps_per_cycle, n)
+    local, sin, cos = cycle_phases(steps_per_cycle, n)
+    phase = TWO_PI * np.arange(n) / steps_per_cycle
     cases, lead = motion_constants(p)
     out = np.empty((9, len(cases), n))
-    sample_kernel(phase, sin, cos, cases, CODES[p.schedule], out)
+    sample_kernel(phase, local, sin, cos, cases, CODES[p.schedule], out)
     shape = lead + (n,)
     t, h, h_dot, h_ddot, theta, theta_dot, theta_ddot, delta, delta_dot = (x.reshape(shape) for x in out)
     return Motion(t=t, phase=np.broadcast_to(phase, shape), speed=_column(p.speed), frequency=_column(p.frequency),

@@ -55,7 +55,8 @@ def _ramp(u, width, smooth):
 @numba.njit(inline="always")
 def motion_at(phase, sin_p, cos_p, k, schedule):
     """(h, h_dot, h_ddot, theta, theta_dot, theta_ddot, delta, delta_dot) at one sample
-    of phase 2 pi f t (with its sine and cosine) for the case constants k (COLUMNS)."""
+    of phase 2 pi f t, given within its cycle (kinematics.cycle_phases: every cycle the same
+    numbers), with its sine and cosine, for the case constants k (COLUMNS)."""
     omega, h0, th0 = k[OMEGA_], k[H0_], k[TH0_]
     sin_h = sin_p * k[CPSI_] - cos_p * k[SPSI_]          # sin(phase - Psi)
     cos_h = cos_p * k[CPSI_] + sin_p * k[SPSI_]          # cos(phase - Psi)
@@ -95,13 +96,14 @@ def motion_at(phase, sin_p, cos_p, k, schedule):
 
 
 @numba.njit(parallel=True, cache=True)
-def sample_kernel(phase, sin_p, cos_p, cases, schedule, out):
-    """out[:, c, i] = t, h, h_dot, h_ddot, theta, theta_dot, theta_ddot, delta, delta_dot."""
+def sample_kernel(phase, local, sin_p, cos_p, cases, schedule, out):
+    """out[:, c, i] = t, h, h_dot, h_ddot, theta, theta_dot, theta_ddot, delta, delta_dot;
+    t = phase / omega, the motion at the phase within the cycle, `local`."""
     for c in numba.prange(cases.shape[0]):
         k = cases[c]
         for i in range(phase.size):
             h, h_dot, h_ddot, theta, theta_dot, theta_ddot, delta, delta_dot = motion_at(
-                phase[i], sin_p[i], cos_p[i], k, schedule)
+                local[i], sin_p[i], cos_p[i], k, schedule)
             out[0, c, i], out[1, c, i], out[2, c, i], out[3, c, i] = phase[i] / k[OMEGA_], h, h_dot, h_ddot
             out[4, c, i], out[5, c, i], out[6, c, i] = theta, theta_dot, theta_ddot
             out[7, c, i], out[8, c, i] = delta, delta_dot

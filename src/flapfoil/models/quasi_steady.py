@@ -136,7 +136,8 @@ def _peak(m, x):
 def _metrics_kernel(phase, sin_p, cos_p, first, cases, schedule, rho, nu, chord, span, pivot, use_pitch,
                     stack, log_re, n_alpha, n_delta, alpha_deg0, inv_da, delta0, inv_dd, out):
     """out[:, c] = means of MEANS, peak |vertical|, peak thrust, fraction outside the
-    confident polar, over samples first..n-1 (the measured cycles) of case c."""
+    confident polar, over samples first..n-1 (the measured cycles; `phase` within its cycle,
+    kinematics.cycle_phases) of case c."""
     n = phase.size
     m = n - first
     for c in numba.prange(cases.shape[0]):
@@ -208,7 +209,7 @@ def cycle_metrics(setup, params: kinematics.MotionParameters, polars, steps_per_
     are skipped: the model has no memory). Arrays over the cases of `params`."""
     _check(setup)
     n = steps_per_cycle * (settle_cycles + cycles)
-    phase, sin, cos = kinematics.phases(steps_per_cycle, n)
+    phase, sin, cos = kinematics.cycle_phases(steps_per_cycle, n)
     constants, lead = kinematics.motion_constants(params)
     cases = np.broadcast_shapes(lead, *(np.shape(getattr(setup, k))[:-1] for k in SETUP))
     constants = np.ascontiguousarray(np.broadcast_to(constants.reshape(lead + (-1,)), cases + constants.shape[-1:])
