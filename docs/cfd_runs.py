@@ -110,8 +110,7 @@ def kinsey_dumas_case(name="I", mesh="coarse", domain=40.0, cycles=2, settle=2):
     return _case({"flow": {"speed": 1.0, "viscosity": 0.1 / 1100},
                   "foil": {"chord": 0.1, "section": "NACA0015", "morph_section": "NACA0015", "pivot": 1 / 3},
                   "motion": {"frequency_hz": k["f_star"] * 1.0 / 0.1, "heave_over_chord": 1.0,
-                             "pitch_amplitude_deg": k["theta0_deg"], "phase_deg": 90.0,
-                             "camber_transition_time": 0.05},   # no camber change (one section)
+                             "pitch_amplitude_deg": k["theta0_deg"], "phase_deg": 90.0},
                   "simulation": {"model": "cfd", "cycles": cycles, "settle_cycles": settle},
                   "cfd": {"mesh": mesh, "domain_chords": domain, "keep_case": True}})
 
@@ -267,7 +266,7 @@ def write_verdict(results: dict):
         first = first_cycles(r, 1)
         out["verdict"] = {**summary(r), "cells": _cells(r), "mesh": "medium",
                           "cycles": r.case.simulation.cycles, "settle_cycles": r.case.simulation.settle_cycles,
-                          "transition_time_s": r.case.motion.camber_transition_time,
+                          "transition_time_s": r.derived.camber_transition_time,
                           "first_measured_cycle_gain": first.thrust_gain}
     levels = {"coarse": results.get("paper_coarse"),
               "fine": results.get("paper_fine", results.get("paper_fine_symmetric")),

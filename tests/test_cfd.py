@@ -56,7 +56,7 @@ def _short_run(job, folder, processes=1, until=SHORT):
 def test_sign_pitch_runs_as_finite_rate_and_sign_alpha_is_refused():
     case = case_for_model(case_from_dict({}), "cfd")
     assert case.motion.camber_schedule == "finite-rate" and case.simulation.model == "cfd"
-    assert case.motion.camber_transition_time == 0.5
+    assert case.motion.camber_transition_time is None and derive(case).camber_transition_time == 0.5   # T/10
     with pytest.raises(InputError, match="camber_schedule.*sign-alpha"):
         case_for_model(case_from_dict({"motion": {"camber_schedule": "sign-alpha"}}), "cfd")
 

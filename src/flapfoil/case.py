@@ -56,7 +56,8 @@ class Motion(_Table):
     pitch_bias_deg: float = Field(0.0, ge=-45, le=45, description="constant pitch offset, deg")
     camber_schedule: Literal["sign-pitch", "sign-alpha", "finite-rate"] = Field(
         "sign-pitch", description="camber command of the morphing foil")
-    camber_transition_time: float = Field(0.5, ge=0, le=1e3, description="finite-rate: time for delta -1 -> +1, s")
+    camber_transition_time: float | None = Field(
+        None, ge=0, le=1e3, description="finite-rate: time for delta -1 -> +1, s (default: a tenth of the period)")
     camber_switch_phase_deg: float | None = Field(
         None, ge=-360, le=360, description="finite-rate: phase where the -1 -> +1 ramp starts, deg (default: centred on theta = 0)")
     camber_ramp: Literal["smooth", "linear"] = Field(
@@ -165,7 +166,8 @@ class Case(_Table):
 @dataclass(frozen=True)
 class Derived:
     """Values that follow from the case (SI, radians); NaN where not applicable
-    (St of a pure-pitch case, h0 = 0), null in JSON."""
+    (St of a pure-pitch case, h0 = 0; the camber transition time unless the schedule is
+    finite-rate), null in JSON."""
 
     frequency_hz: float
     strouhal: float
@@ -174,17 +176,20 @@ class Derived:
     alpha_max: float
     reynolds: float
     reduced_frequency: float
+    camber_transition_time: float    # finite-rate: the given time, or a tenth of the period
 
     def as_json(self) -> dict[str, float | None]:
         return {"frequency_hz": self.frequency_hz, "strouhal": None if math.isnan(self.strouhal) else self.strouhal,
                 "heave_amplitude_m": self.heave_amplitude,
                 "theta0_deg": math.degrees(self.pitch_amplitude),
                 "alpha_max_deg": math.degrees(self.alpha_max), "reynolds": self.reynolds,
-                "reduced_frequency": self.reduced_frequency}
+                "reduced_frequency": self.reduced_frequency,
+                "camber_transition_time_s": None if math.isnan(self.camber_transition_time)
+                else self.camber_transition_time}
 
 
 def derive(case: Case) -> Derived:
-    """f, St, h0, theta0, alpha_max, Re = U c / nu and k = pi f c / U."""
+    """f, St, h0, theta0, alpha_max, Re = U c / nu, k = pi f c / U and the camber transition time."""
     d, errors = derive_batch(case)
     if errors[0]:
         raise InputError(errors[0])
@@ -220,8 +225,9 @@ def derive_batch(case: Case, values: dict | None = None, n: int | None = None) -
     arrays (`values`, dotted paths; which member of each pair is given is the case's).
     Returns Derived of (n,) arrays (NaN where a point fails) and each point's error
     message ('' when none): pure pitch (h0 = 0) without a frequency, an unreachable
-    alpha_max, or a finite-rate camber transition of half a period or more. St is NaN
-    (not applicable) for pure pitch. `n`: the number of points when `values` is empty."""
+    alpha_max, or a finite-rate camber transition given as half a period or more (not given:
+    a tenth of the period). St is NaN (not applicable) for pure pitch. `n`: the number of
+    points when `values` is empty."""
     n = len(next(iter(values.values()))) if values else (n or 1)
     get = lambda path: field_value(case, path, values)  # noqa: E731
     arr = lambda x: np.broadcast_to(np.asarray(x, dtype=float), (n,))  # noqa: E731
@@ -254,8 +260,12 @@ def derive_batch(case: Case, values: dict | None = None, n: int | None = None) -
                 theta0[i] = kinematics.pitch_from_alpha_max(target[i], U[i], f[i], h0[i], psi[i])
             except ValueError as err:
                 errors[i] = f"motion.alpha_max_deg: {err}"
-    if case.motion.camber_schedule == "finite-rate":
-        tau = arr(get("motion.camber_transition_time"))
+    tau = np.full(n, np.nan)
+    if case.motion.camber_schedule == "finite-rate" and get("motion.camber_transition_time") is None:
+        usable = np.isfinite(f) & (f > 0)
+        tau[usable] = tenth_of_period(f[usable])
+    elif case.motion.camber_schedule == "finite-rate":
+        tau = np.array(arr(get("motion.camber_transition_time")))
         for i in np.flatnonzero((tau * f >= 0.5) & (errors == "")):
             errors[i] = (f"motion.camber_transition_time: {tau[i]:g} s must be shorter "
                          f"than half a period ({0.5 / f[i]:g} s)")
@@ -264,7 +274,17 @@ def derive_batch(case: Case, values: dict | None = None, n: int | None = None) -
     if ok.any():
         alpha_max[ok] = kinematics.alpha_max_from_pitch(theta0[ok], U[ok], f[ok], h0[ok], psi[ok])
     return Derived(frequency_hz=f, strouhal=st, heave_amplitude=h0, pitch_amplitude=theta0, alpha_max=alpha_max,
-                   reynolds=U * c / nu, reduced_frequency=np.pi * f * c / U), errors
+                   reynolds=U * c / nu, reduced_frequency=np.pi * f * c / U, camber_transition_time=tau), errors
+
+
+def tenth_of_period(frequency):
+    """The default camber transition time T / 10 = 0.1 / f, to 12 significant digits: the
+    number a user would write (the paper's 0.5 s exactly, though its f = U St / 2 h0 comes
+    out as 0.19999999999999996 Hz and 0.1 / f as 0.5000000000000001), within 5e-12 of T / 10
+    (relative)."""
+    tau = 0.1 / np.asarray(frequency, dtype=float)
+    scale = 10.0 ** (11 - np.floor(np.log10(tau)))
+    return np.round(tau * scale) / scale
 
 
 def motion_parameters(case: Case, derived: Derived | None = None, schedule: str | None = None,
@@ -275,10 +295,11 @@ def motion_parameters(case: Case, derived: Derived | None = None, schedule: str 
     get = lambda path: field_value(case, path, values)  # noqa: E731
     switch = get("motion.camber_switch_phase_deg")
     symmetric = schedule == "none"
+    schedule = schedule or case.motion.camber_schedule
     return kinematics.MotionParameters(
         speed=get("flow.speed"), frequency=d.frequency_hz, heave_amplitude=d.heave_amplitude,
         pitch_amplitude=d.pitch_amplitude, heave_phase=np.radians(get("motion.phase_deg")),
-        schedule=schedule or case.motion.camber_schedule, transition_time=get("motion.camber_transition_time"),
+        schedule=schedule, transition_time=d.camber_transition_time if schedule == "finite-rate" else 0.0,
         switch_phase=None if switch is None else np.radians(switch), camber_ramp=case.motion.camber_ramp,
         pitch_bias=np.radians(get("motion.pitch_bias_deg")),
         camber_scale=0.0 if symmetric else get("motion.camber_scale"),

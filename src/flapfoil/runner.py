@@ -31,7 +31,7 @@ def case_for_model(case: Case, model: str | models.Model | None = None) -> Case:
     """The case as `model` (a name or its descriptor; default: the case's) runs it: `simulation.model`
     set, and for a model that cannot follow an instantaneous camber switch (finite_camber_rate) the
     sign-pitch schedule replaced by `finite-rate`: the same switches, centred on theta = 0, ramped
-    over `motion.camber_transition_time`."""
+    over `motion.camber_transition_time` (default: a tenth of the period)."""
     m = models.resolve(model or case.simulation.model, "simulation.model")
     schedule = case.motion.camber_schedule
     finite = m.finite_camber_rate and schedule != "finite-rate"

@@ -99,7 +99,7 @@ def row(point: Point, result) -> dict:
            "theta0_deg": math.degrees(d.pitch_amplitude), "heave_over_chord": d.heave_amplitude / case.foil.chord,
            "mesh": case.table("cfd").mesh, "cycles": case.simulation.cycles,
            "settle_cycles": case.simulation.settle_cycles, "camber_ramp": case.motion.camber_ramp,
-           "transition_time_s": transition_time(case, d), "thrust_gain": result.thrust_gain}
+           "transition_time_s": d.camber_transition_time, "thrust_gain": result.thrust_gain}
     for foil in FOILS:
         out.update({f"{foil}_{m}": result.metrics[foil][m] for m in METRICS})
     return out
@@ -116,9 +116,3 @@ def load(path: Path | None = None) -> list[dict]:
 
 def point_of(r: dict) -> Point:
     return next(p for p in points() if p.name == r["point"])
-
-
-def transition_time(case: Case, d) -> float:
-    """The camber transition time the case runs with (its default: a tenth of the period)."""
-    tau = case.motion.camber_transition_time
-    return 0.1 / d.frequency_hz if tau is None else tau

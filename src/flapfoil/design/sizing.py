@@ -22,7 +22,6 @@ import numpy as np
 
 from .. import runner
 from ..case import Case, derive
-from ..errors import InputError
 from . import camber, servo
 
 G = 9.81
@@ -72,7 +71,7 @@ def pitch_loads(case, mech, motion, history):
             "speed": mech.pitch_gear_ratio * _window(motion.theta_dot, history)}
 
 
-def camber_loads(case, mech, motion, history, frequency):
+def camber_loads(case, mech, motion, history, derived):
     geo = camber.geometry(case.foil.morph_section, mech.camber_joints, case.foil.chord)
     w = history.measured
     q = 0.5 * case.flow.density * (np.asarray(motion.speed) ** 2 + motion.h_dot[..., w] ** 2)
@@ -80,7 +79,8 @@ def camber_loads(case, mech, motion, history, frequency):
                                    case.foil.chord, case.foil.span, math.radians(mech.stall_angle_deg))
     dyn, static = camber.tendon_tension(geo, moments, mech.joint_stiffness_n_m_rad)
     m = case.motion
-    t_switch = m.camber_transition_time if m.camber_schedule == "finite-rate" else mech.camber_switch_fraction / frequency
+    t_switch = (derived.camber_transition_time if m.camber_schedule == "finite-rate"
+                else mech.camber_switch_fraction / derived.frequency_hz)
     rotation = geo.travel / mech.camber_drum_radius_m
     k = mech.camber_drum_radius_m / mech.camber_efficiency
     # peak drum speed: the mean rate rotation / t_switch, twice it at mid-ramp of the smooth (cycloidal) ramp
@@ -101,8 +101,6 @@ def size(case: Case, model: str | None = None) -> dict:
     mech, servos = case.table("mechanism"), case.table("servos")
     motion, history, d = foil_loads(case, model)
     f0 = d.frequency_hz
-    if case.motion.camber_schedule == "finite-rate" and case.motion.camber_transition_time * f0 >= 0.5:
-        raise InputError("motion.camber_transition_time: must be shorter than half a period")
     heave = heave_loads(case, mech, servos, motion, history)
     eta = mech.rack_efficiency
     candidates = []
@@ -113,7 +111,7 @@ def size(case: Case, model: str | None = None) -> dict:
     best = max(range(len(candidates)), key=lambda i: (candidates[i]["ok"], candidates[i]["max_frequency_hz"]))
     r = mech.pinion_radii[best]
     pitch = pitch_loads(case, mech, motion, history)
-    cam = camber_loads(case, mech, motion, history, f0)
+    cam = camber_loads(case, mech, motion, history, d)
     servo_reports = {
         "heave": candidates[best],
         "pitch": _servo_entry(servos.pitch, pitch["torque"], 0.0, pitch["speed"], f0),
