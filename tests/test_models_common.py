@@ -57,7 +57,7 @@ def _metrics(name, case, polars, foil="symmetric"):
 # The panel model starts from rest: its starting vortex stays in the free wake and breaks the
 # up/down symmetry by an amount that decays like 1/distance, i.e. like 1/cycles (measured:
 # 0.94 %, 0.48 %, 0.21 % of the peak after 1, 2, 4 settling cycles at 48 steps per cycle).
-STARTS_FROM_REST = {"panel"}
+STARTS_FROM_REST = {"panel", "ldvm"}
 
 
 @pytest.mark.parametrize("name", models.fast_models())

@@ -9,6 +9,7 @@ from __future__ import annotations
 from .cfd.table import CfdTable
 from .design.tables import Mechanism, Servos
 from .models.dynamic_stall import DynamicStallTable
+from .models.ldvm import LdvmTable
 from .models.panel import PanelTable
 from .models.theodorsen import TheodorsenTable
 from .models.uvlm import UvlmTable
@@ -20,6 +21,7 @@ TABLES: dict = {
     "theodorsen": TheodorsenTable,
     "dynamic_stall": DynamicStallTable,
     "panel": PanelTable,
+    "ldvm": LdvmTable,
     "cfd": CfdTable,
     "mechanism": Mechanism,
     "servos": Servos,

@@ -25,6 +25,7 @@ MODELS: dict[str, tuple[str, str | None]] = {
     "theodorsen": ("flapfoil.models.theodorsen", "theodorsen"),
     "dynamic-stall": ("flapfoil.models.dynamic_stall", "dynamic_stall"),
     "panel": ("flapfoil.models.panel", "panel"),
+    "ldvm": ("flapfoil.models.ldvm", "ldvm"),
     "uvlm": ("flapfoil.models.uvlm", "uvlm"),
     "cfd": ("flapfoil.models.cfd", "cfd"),
 }

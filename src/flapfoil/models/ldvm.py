@@ -1,0 +1,172 @@
+"""LESP-modulated discrete-vortex method (LDVM; Ramesh, Gopalarathnam, Granlund, Ol & Edwards,
+JFM 751, 2014) on large-angle unsteady thin-aerofoil theory (Ramesh et al., TCFD 27, 2013),
+with the camber line of the section family at delta(t) (docs/ldvm.md). The march is compiled
+(models.ldvm_kernel). Loads on the foil (e_n = (sin theta, cos theta), e_t = (cos theta, -sin theta)):
+    F = N e_n + (F_t - S) e_t,   T = -F_x,   F_v = F_y,   S = rho pi c U^2 A_0^2 (|A_0| <= LESP_crit)
+plus the viscous drag D_f = q c s Cd_f along the inflow, Cd_f the polar's Cd at alpha = 0 (or
+laminar flat plate 2 * 1.328 / sqrt(Re)); P_heave = -F_v h_dot, P_pitch = -M theta_dot,
+P_camber = -int dp eta_dot.
+"""
+
+from __future__ import annotations
+
+import sys
+from functools import lru_cache
+from typing import Literal
+
+import numpy as np
+from pydantic import Field
+
+from ..case_table import CaseTable
+from ..history import History
+
+ADDED_MASS_IN_LOADS = True     # its pressure loads hold the added mass unsplit (flapfoil.span)
+NODES = 72                     # Gauss nodes of the bound sheet (in the angle t)
+FOURIER_TERMS = 40             # A_0 .. A_39
+#: LESP_crit without the option: no leading-edge shedding. The shedding branch (lesp_crit = 0.1-0.3)
+#: does not yet agree with the LUDVM peer (docs/ldvm.md: its LEVs stay at the leading edge and the
+#: mean input power of the paper's case turns negative), so it is opt-in until that is found.
+DEFAULT_LESP_CRIT = 1e3
+
+
+class LdvmTable(CaseTable):
+    """LDVM options (docs/ldvm.md)."""
+
+    lesp_crit: float | None = Field(None, gt=0, le=1e3, description="critical leading-edge suction parameter "
+                                    "(absent: 1e3, no LEV shedding: docs/ldvm.md)")
+    viscous_drag: bool = Field(True, description="add skin-friction drag (friction); false: inviscid")
+    friction: Literal["polar", "flat-plate"] = Field(
+        "polar", description="skin friction: the polar's Cd at alpha = 0, or laminar flat plate 2 * 1.328 / sqrt(Re)")
+    core_over_chord: float = Field(0.02, gt=0, le=0.5, description="Vatistas vortex core radius / c")
+    far_wake_chords: float = Field(4.0, ge=1, le=1e3, description="free vortices this far downstream of the "
+                                   "pivot (chords) are lumped")
+    lump_over_chord: float = Field(0.4, gt=0, le=10, description="largest r.m.s. size of a far-wake lump / c")
+    drop_chords: float = Field(60.0, ge=2, le=1e5, description="lumps this far downstream leave the field")
+    max_step_chords: float = Field(0.025, gt=0, le=0.2, description="largest time step U dt / c; coarser "
+                                   "case samples are subdivided")
+
+
+POLAR_FREE = '[ldvm] friction = "flat-plate" or viscous_drag = false'
+
+
+def needs_polars(options) -> bool:
+    """Only the skin friction from the polar reads it."""
+    o = options if options is not None else LdvmTable()
+    return o.viscous_drag and o.friction == "polar"
+
+
+@lru_cache(maxsize=1)
+def quadrature():
+    """Nodes xi_j / c, basis weights gk[k, j] = g_k(t_j) w_j (g_0 = 1 + cos t, g_n = sin t sin n t)
+    and the projection proj[k, j] (A_0 = -(1/pi) int W / U dt, A_n = (2/pi) int W / U cos n t dt)."""
+    z, w = np.polynomial.legendre.leggauss(NODES)
+    t, w = 0.5 * np.pi * (z + 1.0), 0.5 * np.pi * w
+    n = np.arange(FOURIER_TERMS)[:, None]
+    gk = np.where(n == 0, 1.0 + np.cos(t), np.sin(t) * np.sin(n * t)) * w
+    proj = np.where(n == 0, -1.0 / np.pi, 2.0 / np.pi * np.cos(n * t)) * w
+    return 0.5 * (1.0 - np.cos(t)), gk, proj
+
+
+@lru_cache(maxsize=16)
+def camber_at_nodes(family):
+    """(y_c, dy_c/dx, int_x^1 y_c dx) of the delta = +1 camber line at the nodes (section frame)."""
+    from scipy.integrate import cumulative_trapezoid
+
+    xi = quadrature()[0]
+    yc, slope = (np.asarray(a, dtype=float) for a in family.camber(xi, 1.0))
+    fine = np.linspace(0.0, 1.0, 20001)
+    tail = cumulative_trapezoid(family.camber(fine, 1.0)[0][::-1], -fine[::-1], initial=0.0)[::-1]
+    return yc, slope, np.interp(xi, fine, tail)
+
+
+def lesp_crit_of(options) -> float:
+    """The option, else DEFAULT_LESP_CRIT (the section/Re rule is not fitted yet: docs/ldvm.md)."""
+    return DEFAULT_LESP_CRIT if options.lesp_crit is None else options.lesp_crit
+
+
+def _hat(x, m):
+    """Samples of a march with m sub-steps per sample: hat-weighted means (m - |j|) / m^2
+    around each sample (an impulse keeps its area; cycle means are those of the sub-steps)."""
+    if m == 1:
+        return x
+    w = (m - np.abs(np.arange(1 - m, m))) / m**2
+    padded = np.concatenate([np.repeat(x[:1], m - 1, axis=0), x, np.repeat(x[-1:], m - 1, axis=0)])
+    smooth = np.stack([np.convolve(padded[:, i], w, mode="valid") for i in range(x.shape[1])], axis=1)
+    return smooth[::m]
+
+
+def march_case(kin, family, options, speed, chord, pivot, density, lesp):
+    """Per-sample loads (ldvm_kernel columns) of one case, kin: 1-D arrays of the motion."""
+    from ..panel import timestep
+    from . import ldvm_kernel as k
+
+    m = timestep.substeps(float(kin["t"][1] - kin["t"][0]), speed, chord, options.max_step_chords)
+    fine = timestep.refine(kin, m)
+    xi, gk, proj = quadrature()
+    yc, slope, ycint = camber_at_nodes(family)
+    out = np.zeros((fine["t"].size, k.COLUMNS))
+    wake = np.zeros((2 * fine["t"].size + 8, 4))
+    k.march(fine["t"], fine["h"], fine["h_dot"], fine["theta"], fine["theta_dot"], fine["delta"],
+            fine["delta_dot"], float(speed), float(chord), float(pivot), float(density), xi, gk, proj, yc, slope,
+            ycint, float(lesp), options.core_over_chord * chord, options.far_wake_chords,
+            options.lump_over_chord, options.drop_chords, out, wake)
+    loads = _hat(out[:, :k.A0], m)
+    return np.concatenate([loads, out[::m, k.A0:]], axis=1), wake[wake[:, 3] >= 0]
+
+
+def simulate(setup, motion, polars) -> History:
+    """History of the LDVM for every case of `motion` (leading axes looped)."""
+    from ..forces import actuator_power, lift_drag, project
+    from ..thin_airfoil import family_of
+    from . import ldvm_kernel as k
+    from .panel import _case_setup, _friction_coefficient
+
+    options = setup.options if setup.options is not None else LdvmTable()
+    family = family_of(setup, polars)
+    shape = np.shape(motion.t)
+    n_t = shape[-1]
+    names = ("t", "h", "h_dot", "theta", "theta_dot", "delta", "delta_dot")
+    flat = {key: np.reshape(getattr(motion, key), (-1, n_t)) for key in names}
+    speeds = np.broadcast_to(motion.speed, shape[:-1] + (1,)).reshape(-1)
+    loads = np.zeros((speeds.size, n_t, k.COLUMNS))
+    lesps = np.zeros(speeds.size)
+    wakes = [None] * speeds.size
+    for i in range(speeds.size):
+        one = _case_setup(setup, i)
+        lesps[i] = lesp_crit_of(options)
+        loads[i], wakes[i] = march_case({key: v[i] for key, v in flat.items()}, family, options, speeds[i], one.chord,
+                              one.pivot, one.density, lesps[i])
+    col = lambda j: loads[..., j].reshape(shape) * setup.span  # noqa: E731
+    normal, suction, chordwise, moment = col(k.NORMAL), col(k.SUCTION), col(k.CHORDWISE), col(k.MOMENT)
+    st, ct = np.sin(motion.theta), np.cos(motion.theta)
+    tangential = chordwise - suction
+    thrust_n, vertical_n = -normal * st, normal * ct
+    thrust_s, vertical_s = suction * ct, -suction * st
+    thrust_c, vertical_c = -chordwise * ct, chordwise * st
+    U, h_dot, gamma = motion.speed, motion.h_dot, motion.gamma
+    qcs = 0.5 * setup.density * (U**2 + h_dot**2) * setup.chord * setup.span
+    if options.viscous_drag:
+        cf = _friction_coefficient(options, polars, motion.delta, np.asarray(U) * setup.chord / setup.viscosity)
+        thrust_v, vertical_v = project(0.0, qcs * cf, gamma)
+    else:
+        thrust_v = vertical_v = np.zeros(shape)
+    thrust = -normal * st - tangential * ct + thrust_v
+    vertical = normal * ct + tangential * st + vertical_v
+    lift, drag = lift_drag(thrust, vertical, gamma)
+    p_heave, p_pitch = actuator_power(vertical, moment, h_dot, motion.theta_dot)
+    cl = lift / qcs
+    cm = -moment / (qcs * setup.chord) + (setup.pivot - 0.25) * (normal / qcs)
+    parts = {"thrust_normal": thrust_n, "thrust_suction": thrust_s, "thrust_camber": thrust_c,
+             "thrust_viscous": np.broadcast_to(thrust_v, shape),
+             "vertical_normal": vertical_n, "vertical_suction": vertical_s, "vertical_camber": vertical_c,
+             "vertical_viscous": np.broadcast_to(vertical_v, shape)}
+    reshape = lambda j: loads[..., j].reshape(shape)  # noqa: E731
+    extra = {"lesp": reshape(k.A0), "lev_circulation": reshape(k.LEV), "tev_circulation": reshape(k.TEV),
+             "circulation_shed": reshape(k.BOUND), "vortex_count": reshape(k.COUNT),
+             "wake": wakes if speeds.size > 1 else wakes[0],
+             "lesp_crit": lesps.reshape(shape[:-1]) if len(shape) > 1 else float(lesps[0])}
+    return History(t=motion.t, alpha=motion.alpha, gamma=gamma, cl=cl, cd=drag / qcs, cm=cm,
+                   lift=lift, drag=drag, thrust=thrust, vertical=vertical, moment=moment,
+                   power_heave=p_heave, power_pitch=p_pitch, power_camber=col(k.POWER_CAMBER),
+                   speed=U, steps_per_cycle=motion.steps_per_cycle, settle_cycles=motion.settle_cycles,
+                   trust=None, parts=parts, extra=extra)
