@@ -122,14 +122,15 @@ def march(t, h, hd, th, thd, dl, dld, U, c, xp, rho, xi, gk, proj, yc, slope, yc
                         open_lump[side] = m
                     else:
                         G = gs[L] + gs[k]
-                        px = (gs[L] * xs[L] + gs[k] * xs[k]) / G
-                        py = (gs[L] * ys[L] + gs[k] * ys[k]) / G
-                        spread[L] = (gs[L] * (spread[L] + (xs[L] - px) ** 2 + (ys[L] - py) ** 2)
-                                     + gs[k] * ((xs[k] - px) ** 2 + (ys[k] - py) ** 2)) / G
-                        xs[L] = px
-                        ys[L] = py
-                        gs[L] = G
-                        r4[L] = (core * core + spread[L]) ** 2
+                        if G != 0.0:   # 0: both without circulation (a foil that sheds none): nothing moves
+                            px = (gs[L] * xs[L] + gs[k] * xs[k]) / G
+                            py = (gs[L] * ys[L] + gs[k] * ys[k]) / G
+                            spread[L] = (gs[L] * (spread[L] + (xs[L] - px) ** 2 + (ys[L] - py) ** 2)
+                                         + gs[k] * ((xs[k] - px) ** 2 + (ys[k] - py) ** 2)) / G
+                            xs[L] = px
+                            ys[L] = py
+                            gs[L] = G
+                            r4[L] = (core * core + spread[L]) ** 2
                         continue
                 elif kind[k] == 2 and xs[k] > drop * c:
                     for side in range(2):
