@@ -160,6 +160,7 @@ def _gmsh_version() -> str:
 
 def write(job: Job, case: Path) -> dict:
     """Write the complete OpenFOAM case (mesh included) into `case`; returns the mesh check."""
+    case = case.resolve()          # the utilities run in the case and are told its path
     case.mkdir(parents=True, exist_ok=True)
     for name, text in files(job).items():
         if name == "system/fvSolution" and job.options.processes > 1:

@@ -4,14 +4,22 @@ Results are cached under the user cache directory by `job.key`: the same job aga
 instant. An interrupted run keeps its case there and resumes from the last written time.
 Several runs may go at once (threads of one process, e.g. both foils of a case): they share one
 progress display, and `stop()` ends them all.
+
+A run holds its case's lock (an exclusive `flock` on CASE.lock) from the cache look-up to the
+result. The kernel drops the lock with its holder, so a run whose process died (a killed Dask
+worker) leaves no stale lock; its solver outlives it until its next write to the dead process's
+pipe, and is ended by the run that takes the case over (CASE/solver.json names it).
 """
 
 from __future__ import annotations
 
 import fcntl
 import json
+import os
 import re
 import shutil
+import signal
+import socket
 import subprocess
 import sys
 import threading
@@ -26,6 +34,8 @@ from .openfoam import SolverError
 
 RESULT = "result.npz"
 MESH_REPORT = "mesh.json"
+#: {"host", "pid"} of the solver running on the case (removed when it ends).
+SOLVER = "solver.json"
 #: A time step below this fraction of the period means the solver has diverged.
 COLLAPSED_STEP = 1e-7
 
@@ -40,15 +50,57 @@ def run(job: jobs.Job, progress: bool | None = None) -> results.Forces:
     """The forces of `job` on its time grid (cached; a second process asking for the same job
     waits for the first one's result instead of running the same case beside it)."""
     openfoam.require("gmshToFoam", "checkMesh", "pimpleFoam")
-    case = cache_root() / jobs.key(job)
+    case = (cache_root() / jobs.key(job)).resolve()
     case.parent.mkdir(parents=True, exist_ok=True)
     _BEGUN.stops = _stops
     try:
         with open(case.with_suffix(".lock"), "a") as lock:
             fcntl.flock(lock, fcntl.LOCK_EX)
+            _end_orphan(case)
             return _run_locked(job, case, progress)
     finally:
         del _BEGUN.stops
+
+
+@contextmanager
+def quiet():
+    """Runs inside show no progress display of their own (a sweep shows its own)."""
+    global _quiet
+    with _RUNNING_LOCK:
+        _quiet += 1
+    try:
+        yield
+    finally:
+        with _RUNNING_LOCK:
+            _quiet -= 1
+
+
+def _end_orphan(case: Path, grace: float = 30.0):
+    """End the solver that the case's previous owner left running when its process died (the
+    caller holds the case's lock, so no live run owns that solver): SIGTERM, SIGKILL after
+    `grace` s, and wait until it is gone, before the case resumes from its last written time."""
+    try:
+        record = json.loads((case / SOLVER).read_text())
+    except (OSError, ValueError):
+        return
+    pid = record.get("pid")
+    if record.get("host") != socket.gethostname() or not _solves(pid, case):
+        return
+    os.kill(pid, signal.SIGTERM)
+    deadline = time.monotonic() + grace
+    while _solves(pid, case):
+        if time.monotonic() > deadline:
+            os.kill(pid, signal.SIGKILL)
+        time.sleep(0.1)
+
+
+def _solves(pid, case: Path) -> bool:
+    """Whether process `pid` is a solver of `case`: its command line names the case (Linux /proc;
+    a reused pid, a zombie or another system reads False)."""
+    try:
+        return str(case).encode() in Path(f"/proc/{int(pid)}/cmdline").read_bytes().split(b"\0")
+    except (OSError, TypeError, ValueError):
+        return False
 
 
 def stop():
@@ -100,6 +152,7 @@ def solve(case: Path, processes: int, end_time: float, progress: bool | None = N
 def march(case: Path, processes: int, until: float, progress: bool | None = None, label: str = "cfd"):
     """Run pimpleFoam on a written case from its latest written time to `until` (s); `label`
     names it on the progress display."""
+    case = case.resolve()          # the solver runs in the case (or below it) and is told its path
     control = case / "system" / "controlDict"
     control.write_text(re.sub(r"endTime [^;]+;", f"endTime {until:.10g};", control.read_text(), count=1))
     _restartable(case)
@@ -121,7 +174,7 @@ def march(case: Path, processes: int, until: float, progress: bool | None = None
     period = json.loads((case / "flapfoil.json").read_text())
     period = period["t"][1] * period["steps_per_cycle"]
     _follow(cmd + ["-case", str(case)], cwd, case / "log.pimpleFoam", until, period,
-            sys.stderr.isatty() if progress is None else progress, label)
+            (sys.stderr.isatty() and not _quiet) if progress is None else progress, label)
 
 
 _MAPPED_VALUE = re.compile(r"(foil\s*\{[^{}]*?value\s+)nonuniform\s+List<vector>\s*\d+\s*\([^;]*?\)\s*;", re.S)
@@ -181,6 +234,8 @@ def _follow(cmd: list[str], cwd: Path, log: Path, end_time: float, period: float
             proc = subprocess.Popen(cmd, cwd=cwd, env=openfoam.environment(), stdout=subprocess.PIPE,
                                     stderr=subprocess.STDOUT, text=True, bufsize=1)
             _RUNNING.add(proc)
+        record = log.parent / SOLVER
+        record.write_text(json.dumps({"host": socket.gethostname(), "pid": proc.pid}))
         try:
             for line in proc.stdout:
                 fh.write(line)
@@ -200,6 +255,7 @@ def _follow(cmd: list[str], cwd: Path, log: Path, end_time: float, period: float
             raise
         finally:
             code = proc.wait()
+            record.unlink(missing_ok=True)
             with _RUNNING_LOCK:
                 _RUNNING.discard(proc)
     if code != 0:
@@ -209,6 +265,7 @@ def _follow(cmd: list[str], cwd: Path, log: Path, end_time: float, period: float
 _RUNNING: set[subprocess.Popen] = set()
 _RUNNING_LOCK = threading.Lock()
 _stops = 0                   # calls of stop() so far
+_quiet = 0                   # quiet() contexts open
 _BEGUN = threading.local()   # .stops: the count when this thread's run began (run())
 
 

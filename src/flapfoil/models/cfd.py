@@ -59,6 +59,13 @@ def stop():
     solve.stop()
 
 
+def quiet():
+    """A context in which the runs show no progress display of their own (a sweep shows its own)."""
+    from ..cfd import solve
+
+    return solve.quiet()
+
+
 def simulate(setup, motion, polars=None, progress=None):
     """History of the CFD for every case of `motion` (each one OpenFOAM run, cached)."""
     from ..cfd import solve
