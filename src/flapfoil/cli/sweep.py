@@ -12,11 +12,12 @@ from . import app
 
 
 def _progress_bar():
+    """points done / all, points/s; for a CFD sweep, cases (point x foil) done / all and running."""
     from rich.progress import (BarColumn, MofNCompleteColumn, Progress, TextColumn,
                                TimeElapsedColumn, TimeRemainingColumn)
 
-    return Progress(TextColumn("sweep"), BarColumn(), MofNCompleteColumn(),
-                    TextColumn("{task.fields[rate]} points/s"), TimeElapsedColumn(),
+    return Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(),
+                    TextColumn("{task.fields[rate]}"), TimeElapsedColumn(),
                     TextColumn("ETA"), TimeRemainingColumn())
 
 
@@ -37,12 +38,16 @@ def sweep(definition: Path = typer.Argument(..., help="sweep file (TOML): [sweep
     executor = make_executor(processes, dask, scheduler, workers)
     try:
         with _progress_bar() as bar:
-            task = bar.add_task("sweep", total=spec.size, rate="-")
+            task = bar.add_task("sweep", total=spec.size, rate="- points/s")
 
-            def progress(done, total):
+            def progress(done, total, running=None):
+                if running is not None:     # a CFD sweep counts cases
+                    bar.update(task, description="sweep, cfd cases", total=total, completed=done,
+                               rate=f"{running} running")
+                    return
                 bar.update(task, completed=done)
                 speed = bar.tasks[task].speed
-                bar.update(task, rate=f"{speed:.4g}" if speed else "-")
+                bar.update(task, rate=f"{speed:.4g} points/s" if speed else "- points/s")
 
             ds, path = run_sweep(spec, out, executor, resume=resume, fmt=fmt, progress=progress)
     finally:

@@ -5,10 +5,11 @@ registering one here makes it available to `flapfoil run --model NAME`, sweeps a
 model's functions and declared traits, which the runner, sweeps, the span wrapper and the
 tools take. A model module declares (all optional but `simulate`): `cycle_metrics` (a batch
 path from motion parameters to cycle metrics), FINITE_CAMBER_RATE, THREE_DIMENSIONAL,
-ADDED_MASS_IN_LOADS, REFERENCE (see `Model`), `concurrent_runs(options)` and `stop()` (external
-solvers), and, if it can run without the section polar, `needs_polars(options) -> bool` (absent:
-it always needs one; then `polars` is None when it does not) and `POLAR_FREE`, the setting that
-makes it polar-free ("" when it never reads one)."""
+ADDED_MASS_IN_LOADS, REFERENCE (see `Model`), `concurrent_runs(options)`, `stop()` and `quiet()`
+(external solvers; `quiet()`: a context in which they show no progress display of their own, as
+inside a sweep), and, if it can run without the section polar, `needs_polars(options) -> bool`
+(absent: it always needs one; then `polars` is None when it does not) and `POLAR_FREE`, the
+setting that makes it polar-free ("" when it never reads one)."""
 
 from __future__ import annotations
 

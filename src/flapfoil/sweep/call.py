@@ -15,7 +15,8 @@ def sweep(base=None, axes: dict | None = None, sampling: str = "grid", samples: 
     hypercube of `samples` points. With `out`, checkpoints and the result stay in that
     folder (and `resume=True` continues there); `processes` runs chunks in local processes,
     `scheduler` ("tcp://HOST:PORT") on a Dask cluster; `progress(done, total)` is called
-    after each chunk.
+    after each chunk (a CFD sweep: after each case, a point's foil, with `running=` where the
+    callback takes it; sweep.driver.run_sweep).
 
     Returns the xarray.Dataset that `flapfoil sweep` writes (both foils' metrics over the
     axes, thrust_gain, derived values, error; units in attrs)."""

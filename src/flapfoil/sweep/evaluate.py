@@ -23,7 +23,7 @@ import numpy as np
 from .. import metrics, models
 from ..case import Derived, case_from_dict, derive_batch, motion_parameters, setup_of
 from ..errors import InputError
-from ..runner import FOILS, model_options, polars_for, reynolds_grid, simulate_foil
+from ..runner import FOILS, case_for_model, model_options, polars_for, reynolds_grid, simulate_foil
 from . import fields
 from .spec import case_data
 
@@ -33,10 +33,12 @@ _POLARS: dict = {}           # per-process memo: polar key -> Polars
 
 @dataclass(frozen=True)
 class Points:
-    """A base case (TOML tables) and per-point values: dotted path -> (n,) array."""
+    """A base case (TOML tables) and per-point values: dotted path -> (n,) array; the foils to
+    run (the others' metrics stay NaN)."""
 
     base: dict
     values: dict
+    foils: tuple[str, ...] = FOILS
 
     def __len__(self) -> int:
         return len(next(iter(self.values.values()))) if self.values else 1
@@ -71,9 +73,10 @@ def _groups(points: Points, vector: set[str]):
 
 
 def _template(base: dict, fixed: dict, at: dict):
-    """The group's case, validated once (vector fields at the values `at` of one point)."""
-    case = case_from_dict(case_data(base, {**fixed, **at}), "point")
-    return case, models.resolve(case.simulation.model, "simulation.model")
+    """The group's case, validated once (vector fields at the values `at` of one point), as its
+    model runs it (runner.case_for_model: a finite camber rate where the model needs one)."""
+    case = case_for_model(case_from_dict(case_data(base, {**fixed, **at}), "point"))
+    return case, models.resolve(case.simulation.model)
 
 
 def _subset(values: dict, idx) -> dict:
@@ -114,8 +117,8 @@ def _polar_groups(case, values, d: Derived):
     return [np.flatnonzero(inverse.ravel() == g) for g in range(inverse.max() + 1)]
 
 
-def _simulate(case, model, values, d: Derived, polars) -> dict[str, dict[str, np.ndarray]]:
-    """Metrics of both foils at the points of `values`: {foil: {metric: (n,)}}."""
+def _simulate(case, model, values, d: Derived, polars, foils=FOILS) -> dict[str, dict[str, np.ndarray]]:
+    """Metrics of `foils` at the points of `values`: {foil: {metric: (n,)}}."""
     options = model_options(case, model)
     batch = model.cycle_metrics
     sim = case.simulation
@@ -123,11 +126,11 @@ def _simulate(case, model, values, d: Derived, polars) -> dict[str, dict[str, np
     if batch is not None:
         setup = setup_of(case, options, values)
         return {foil: batch(setup, motion_parameters(case, d, "none" if foil == "symmetric" else None, values),
-                            polars, sim.steps_per_cycle, sim.cycles, sim.settle_cycles) for foil in FOILS}
-    out = {foil: {k: np.full(n, np.nan) for k in metrics.KEYS} for foil in FOILS}
+                            polars, sim.steps_per_cycle, sim.cycles, sim.settle_cycles) for foil in foils}
+    out = {foil: {k: np.full(n, np.nan) for k in metrics.KEYS} for foil in foils}
     for i in range(n):
         point, di = _point(case, values, d, i)
-        for foil in FOILS:
+        for foil in foils:
             history = simulate_foil(point, foil, polars, model, di)
             m = metrics.cycle_metrics(history, point.flow.density, point.foil.chord, point.foil.span)
             for k, v in m.items():
@@ -139,17 +142,22 @@ def _store(res, rows, group_metrics):
     for foil, m in group_metrics.items():
         for k, v in m.items():
             res[f"{foil}.{k}"][rows] = v
+    res["thrust_gain"][rows] = thrust_gain(res, rows)
+
+
+def thrust_gain(res, rows) -> np.ndarray:
+    """Morphing over symmetric mean thrust at `rows` (NaN where the symmetric thrust is 0)."""
     sym, mor = res["symmetric.mean_thrust_n"][rows], res["morphing.mean_thrust_n"][rows]
-    res["thrust_gain"][rows] = np.where(sym != 0, mor / np.where(sym != 0, sym, 1.0), np.nan)
+    return np.where(sym != 0, mor / np.where(sym != 0, sym, 1.0), np.nan)
 
 
-def _derived_columns(d: Derived) -> dict[str, np.ndarray]:
+def derived_columns(d: Derived) -> dict[str, np.ndarray]:
     """Derived.as_json's DERIVED values, over points."""
     return {"frequency_hz": d.frequency_hz, "strouhal": d.strouhal, "theta0_deg": np.degrees(d.pitch_amplitude),
             "alpha_max_deg": np.degrees(d.alpha_max), "reynolds": d.reynolds, "heave_amplitude_m": d.heave_amplitude}
 
 
-def _evaluate_group(res, rows, base, fixed, values):
+def _evaluate_group(res, rows, base, fixed, values, foils):
     """Fill res at `rows` for one group: range checks, the group's case, derivation,
     polars, simulation."""
     err = fields.errors(values, len(rows))
@@ -168,7 +176,7 @@ def _evaluate_group(res, rows, base, fixed, values):
     if good.size == 0:
         return
     d, values = _take(d, derr == ""), _subset(values, good)
-    for k, v in _derived_columns(d).items():
+    for k, v in derived_columns(d).items():
         res[k][rows[good]] = v
     needed = model.needs_polars(model_options(case, model))
     for idx in _polar_groups(case, values, d):
@@ -180,22 +188,23 @@ def _evaluate_group(res, rows, base, fixed, values):
             res["error"][at] = message(e)
             continue
         try:
-            _store(res, at, _simulate(case, model, vi, di, polars))
+            _store(res, at, _simulate(case, model, vi, di, polars, foils))
         except Exception:  # noqa: BLE001 - rerun one by one to find the failing point(s)
             for j in range(len(idx)):
                 one = slice(j, j + 1)
                 try:
-                    _store(res, at[one], _simulate(case, model, _subset(vi, one), _take(di, one), polars))
+                    _store(res, at[one], _simulate(case, model, _subset(vi, one), _take(di, one), polars, foils))
                 except Exception as e:  # noqa: BLE001
                     res["error"][at[j]] = message(e)
 
 
 def evaluate(points: Points) -> dict[str, np.ndarray]:
-    """Metrics of both foils, derived values and error text at every point."""
+    """Metrics of the foils (both unless `points.foils` says), derived values and error text at
+    every point."""
     n = len(points)
     res = empty_result(n)
     vector = {p for p, v in points.values.items() if fields.is_vector(p) and np.asarray(v).dtype.kind in "fiu"}
     arrays = {p: np.asarray(points.values[p], dtype=float) for p in vector}
     for rows, fixed in _groups(points, vector):
-        _evaluate_group(res, rows, points.base, fixed, _subset(arrays, rows))
+        _evaluate_group(res, rows, points.base, fixed, _subset(arrays, rows), points.foils)
     return res

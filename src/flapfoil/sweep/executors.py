@@ -5,6 +5,9 @@ yields (tag, result) as results complete, in any order.
 Dask: tasks run with `retries`, and the scheduler reruns the tasks of a worker that
 dies on the remaining workers, so a killed worker loses no point.
 
+`running(pending)`: how many of `pending` unfinished tasks are on a worker now (each worker
+thread runs one at a time; the progress display's count).
+
 Workers started here run their compiled kernels on one thread each (NUMBA_NUM_THREADS=1):
 N workers on N cores, not N x cores threads. Workers of a cluster given by address keep
 their own setting (start them with NUMBA_NUM_THREADS equal to their threads' share).
@@ -36,6 +39,9 @@ class InProcess:
         for tag, arg in items:
             yield tag, fn(arg)
 
+    def running(self, pending: int) -> int:
+        return min(pending, 1)
+
     def map(self, fn: Callable, args: list) -> list:
         return ordered(self, fn, args)
 
@@ -51,6 +57,7 @@ class Processes:
     def __init__(self, workers: int):
         if workers < 1:
             raise InputError(f"--processes: {workers}; allowed: 1 or more")
+        self.workers = workers
         self.pool = ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn"),
                                         initializer=_one_thread)
 
@@ -62,6 +69,9 @@ class Processes:
         finally:
             for fut in futures:
                 fut.cancel()
+
+    def running(self, pending: int) -> int:
+        return min(pending, self.workers)
 
     def map(self, fn, args):
         return ordered(self, fn, args)
@@ -107,6 +117,10 @@ class Dask:
                 fut.release()
         finally:
             self.client.cancel(futures)
+
+    def running(self, pending: int) -> int:
+        """At most one task per thread of the workers connected now."""
+        return min(pending, sum(self.client.nthreads().values()))
 
     def map(self, fn, args):
         return ordered(self, fn, args)
