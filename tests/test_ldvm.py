@@ -129,3 +129,21 @@ def test_run_through_the_case_file():
         assert np.all(np.isfinite(h.thrust)) and h.thrust.shape == h.t.shape
         parts = sum(v for name, v in h.parts.items() if name.startswith("thrust_"))
         assert np.allclose(parts, h.thrust)
+
+
+def test_pressure_loads_match_the_impulse_of_the_vorticity_while_shedding():
+    """Impulse theorem: the force on the foil is -d/dt of rho sum Gamma (y, -x) over bound and free
+    vortices. With leading-edge shedding the pressure-jump loads agree only with the leading edge's
+    potential jump (-L, the LEV circulation shed) in the unsteady term."""
+    case = _case(steps=300, cycles=1, settle=1)
+    m = runner.motion_for(case, "symmetric")
+    kin = {name: np.ravel(getattr(m, name)) for name in ("t", "h", "h_dot", "theta", "theta_dot", "delta", "delta_dot")}
+    out, _ = ldvm.march_case(kin, FAMILY, ldvm.LdvmTable(lesp_crit=0.2, viscous_drag=False), U, C, 1 / 3, RHO, 0.2)
+    assert np.count_nonzero(out[:, k.LEV]) > 50
+    dt = kin["t"][1] - kin["t"][0]
+    impulse_fy = -np.gradient(out[:, k.IMPULSE_Y], dt)
+    th = kin["theta"]
+    fy = out[:, k.NORMAL] * np.cos(th) + out[:, k.SUCTION] * np.sin(th)
+    last = slice(300, None)
+    rms = lambda x: float(np.sqrt(np.mean(x[last] ** 2)))  # noqa: E731
+    assert rms(fy - impulse_fy) < 0.1 * rms(impulse_fy)

@@ -38,7 +38,7 @@ class LdvmTable(CaseTable):
     friction: Literal["polar", "flat-plate"] = Field(
         "polar", description="skin friction: the polar's Cd at alpha = 0, or laminar flat plate 2 * 1.328 / sqrt(Re)")
     core_over_chord: float = Field(0.02, gt=0, le=0.5, description="Vatistas vortex core radius / c")
-    far_wake_chords: float = Field(4.0, ge=1, le=1e3, description="free vortices this far downstream of the "
+    far_wake_chords: float = Field(2.0, ge=1, le=1e3, description="free vortices this far downstream of the "
                                    "pivot (chords) are lumped")
     lump_over_chord: float = Field(0.4, gt=0, le=10, description="largest r.m.s. size of a far-wake lump / c")
     drop_chords: float = Field(60.0, ge=2, le=1e5, description="lumps this far downstream leave the field")
@@ -69,14 +69,15 @@ def quadrature():
 
 @lru_cache(maxsize=16)
 def camber_at_nodes(family):
-    """(y_c, dy_c/dx, int_x^1 y_c dx) of the delta = +1 camber line at the nodes (section frame)."""
+    """(y_c, dy_c/dx, int_x^1 y_c dx) of the delta = +1 camber line at the nodes (section frame)
+    and int_0^1 y_c dx."""
     from scipy.integrate import cumulative_trapezoid
 
     xi = quadrature()[0]
     yc, slope = (np.asarray(a, dtype=float) for a in family.camber(xi, 1.0))
     fine = np.linspace(0.0, 1.0, 20001)
     tail = cumulative_trapezoid(family.camber(fine, 1.0)[0][::-1], -fine[::-1], initial=0.0)[::-1]
-    return yc, slope, np.interp(xi, fine, tail)
+    return yc, slope, np.interp(xi, fine, tail), float(tail[0])
 
 
 def lesp_crit_of(options) -> float:
@@ -103,13 +104,13 @@ def march_case(kin, family, options, speed, chord, pivot, density, lesp):
     m = timestep.substeps(float(kin["t"][1] - kin["t"][0]), speed, chord, options.max_step_chords)
     fine = timestep.refine(kin, m)
     xi, gk, proj = quadrature()
-    yc, slope, ycint = camber_at_nodes(family)
+    yc, slope, ycint, area = camber_at_nodes(family)
     out = np.zeros((fine["t"].size, k.COLUMNS))
     wake = np.zeros((2 * fine["t"].size + 8, 4))
     k.march(fine["t"], fine["h"], fine["h_dot"], fine["theta"], fine["theta_dot"], fine["delta"],
             fine["delta_dot"], float(speed), float(chord), float(pivot), float(density), xi, gk, proj, yc, slope,
             ycint, float(lesp), options.core_over_chord * chord, options.far_wake_chords,
-            options.lump_over_chord, options.drop_chords, out, wake)
+            options.lump_over_chord, options.drop_chords, area, out, wake)
     loads = _hat(out[:, :k.A0], m)
     return np.concatenate([loads, out[::m, k.A0:]], axis=1), wake[wake[:, 3] >= 0]
 

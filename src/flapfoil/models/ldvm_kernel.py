@@ -14,9 +14,10 @@ cores, circulation counter-clockwise positive. Each step:
      + eta_dot - w_n, linear in the new vortices' strengths, gives A_0..A_n by quadrature;
      Kelvin (bound + shed = 0) fixes the TEV; if |A_0| > LESP_crit, A_0 = +-LESP_crit fixes the
      LEV too (two linear equations: the Newton iteration of Ramesh et al. 2014 in one step);
-  4. loads from the pressure jump dp = rho (Q_t gamma + d/dt int_0^xi gamma), Q_t = U cos + h_dot sin + u_t:
+  4. loads from the pressure jump dp = rho (Q_t gamma + d/dt (int_0^xi gamma - L)), Q_t = U cos + h_dot sin
+     + u_t, L the LEV circulation shed so far (the potential jump at a shedding leading edge):
      normal force, chordwise force on the camber slopes, suction rho pi c U^2 A_0^2, moment,
-     camber power.
+     camber power; IMPULSE_X/Y hold rho sum Gamma (y, -x) of every vortex (force = -its rate: a check).
 """
 
 from __future__ import annotations
@@ -27,8 +28,8 @@ import numpy as np
 from numba import njit
 
 #: columns of the per-step output
-NORMAL, SUCTION, CHORDWISE, MOMENT, POWER_CAMBER, A0, LEV, BOUND, TEV, COUNT = range(10)
-COLUMNS = 10
+NORMAL, SUCTION, CHORDWISE, MOMENT, POWER_CAMBER, A0, LEV, BOUND, TEV, COUNT, IMPULSE_X, IMPULSE_Y = range(12)
+COLUMNS = 12
 TWO_PI = 2.0 * math.pi
 
 
@@ -48,6 +49,36 @@ def _induced(x, y, xs, ys, gs, r4, n, u, v):
 
 
 @njit(cache=True, fastmath=True)
+def _free_velocities(xs, ys, gs, r4, n, U, us, vs):
+    """Velocities of n free cores in one another's field plus the free stream, each pair once
+    (pair core (r_i^4 + r_j^4) / 2, so the pair's mutual velocities conserve impulse)."""
+    for k in range(n):
+        us[k] = 0.0
+        vs[k] = 0.0
+    for k in range(n):
+        xk = xs[k]
+        yk = ys[k]
+        gk = gs[k]
+        rk = r4[k]
+        su = 0.0
+        sv = 0.0
+        for m in range(k + 1, n):
+            dx = xk - xs[m]
+            dy = yk - ys[m]
+            r2 = dx * dx + dy * dy
+            f = 1.0 / math.sqrt(r2 * r2 + 0.5 * (rk + r4[m]))
+            su -= gs[m] * f * dy
+            sv += gs[m] * f * dx
+            us[m] += gk * f * dy
+            vs[m] -= gk * f * dx
+        us[k] += su
+        vs[k] += sv
+    for k in range(n):
+        us[k] = U + us[k] / TWO_PI
+        vs[k] = vs[k] / TWO_PI
+
+
+@njit(cache=True, fastmath=True)
 def _unit(x, y, xv, yv, r4):
     dx = x - xv
     dy = y - yv
@@ -58,10 +89,11 @@ def _unit(x, y, xv, yv, r4):
 
 @njit(cache=True)
 def march(t, h, hd, th, thd, dl, dld, U, c, xp, rho, xi, gk, proj, yc, slope, ycint,
-          lesp, core, far, lump_radius, drop, out, wake):
+          lesp, core, far, lump_radius, drop, yc_area, out, wake):
     """March all samples of one case; per-step loads into out (n_t, COLUMNS). xi: node
     positions / c; gk[k, j] = g_k(t_j) w_j; proj: A_k = sum_j proj[k, j] W_j / U; yc, slope,
-    ycint = int_x^1 y_c: the delta = +1 camber line (section frame) at the nodes. The free
+    ycint = int_x^1 y_c: the delta = +1 camber line (section frame) at the nodes, yc_area =
+    int_0^1 y_c dx. The free
     vortices at the end go into wake (2 n_t + 8, 4): x, y, Gamma, kind (0 TEV, 1 LEV, 2 lump; -1 unused)."""
     n_t = t.size
     nq = xi.size
@@ -99,6 +131,8 @@ def march(t, h, hd, th, thd, dl, dld, U, c, xp, rho, xi, gk, proj, yc, slope, yc
     i2_prev = 0.0
     i1_old = 0.0
     i2_old = 0.0
+    lev_total = 0.0
+    lev_old = 0.0
     lev_last = False
     dt = t[1] - t[0] if n_t > 1 else 1.0
     for s in range(n_t):
@@ -259,20 +293,28 @@ def march(t, h, hd, th, thd, dl, dld, U, c, xp, rho, xi, gk, proj, yc, slope, yc
             if rate != 0.0:
                 ft_dot += rate * (-c * d * yc[j])
                 pc_dot += rate * (-c * c * dld[s] * ycint[j])
+        lev_shed = lev_total + g_l
         if s > 1:                         # second-order backward differences (BDF2)
             d1 = (1.5 * i1 - 2.0 * i1_prev + 0.5 * i1_old) / dt
             d2 = (1.5 * i2 - 2.0 * i2_prev + 0.5 * i2_old) / dt
+            dL = (1.5 * lev_shed - 2.0 * lev_total + 0.5 * lev_old) / dt
         elif s == 1:
             d1 = (i1 - i1_prev) / dt
             d2 = (i2 - i2_prev) / dt
+            dL = g_l / dt
         else:
             d1 = 0.0
             d2 = 0.0
-        out[s, NORMAL] = rho * (sq + d1)
+            dL = 0.0
+        # the potential jump at the leading edge is -L (L: the LEV circulation shed so far), so
+        # dp gains -rho dL/dt along the whole chord
+        out[s, NORMAL] = rho * (sq + d1 - c * dL)
         out[s, SUCTION] = rho * math.pi * c * U * U * a_0 * a_0
         out[s, CHORDWISE] = rho * (-sc + ft_dot)
-        out[s, MOMENT] = -rho * (sm + d2)
-        out[s, POWER_CAMBER] = -rho * (sp + pc_dot)
+        out[s, MOMENT] = -rho * (sm + d2 - dL * (0.5 * c * c - ap * c))
+        out[s, POWER_CAMBER] = -rho * (sp + pc_dot + dL * c * c * dld[s] * yc_area)
+        lev_old = lev_total
+        lev_total = lev_shed
         out[s, A0] = a_0
         out[s, LEV] = g_l
         out[s, TEV] = g_t
@@ -298,13 +340,23 @@ def march(t, h, hd, th, thd, dl, dld, U, c, xp, rho, xi, gk, proj, yc, slope, yc
             shed += g_l
         out[s, BOUND] = shed
         out[s, COUNT] = n
+        px = 0.0
+        py = 0.0
+        for m in range(n):
+            px += gs[m] * ys[m]
+            py -= gs[m] * xs[m]
+        for j in range(nq):
+            px -= bg[j] * by[j]
+            py += bg[j] * bx[j]
+        out[s, IMPULSE_X] = rho * px
+        out[s, IMPULSE_Y] = rho * py
         # 5. velocities of the free vortices (free stream + free vortices + bound sheet)
         for j in range(nq):
             bg[j] = -bg[j]                  # counter-clockwise, for the induced velocity
             bc4[j] = core4
-        for k in range(n):                  # a core's own term is zero (dx = dy = 0)
-            u, v = _induced(xs[k], ys[k], xs, ys, gs, r4, n, U, 0.0)
-            us[k], vs[k] = _induced(xs[k], ys[k], bx, by, bg, bc4, nq, u, v)
+        _free_velocities(xs, ys, gs, r4, n, U, us, vs)
+        for k in range(n):
+            us[k], vs[k] = _induced(xs[k], ys[k], bx, by, bg, bc4, nq, us[k], vs[k])
         for j in range(nq):
             bg_old[j] = bg_prev[j]
             bg_prev[j] = -bg[j]
