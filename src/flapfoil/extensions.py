@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from .cfd.table import CfdTable
 from .design.tables import Mechanism, Servos
+from .models.calibrated import CalibratedTable
 from .models.dynamic_stall import DynamicStallTable
 from .models.ldvm import LdvmTable
 from .models.panel import PanelTable
@@ -30,4 +31,5 @@ TABLES: dict = {
     "waves": WavesTable,
     "rig": RigTable,
     "uvlm": UvlmTable,
+    "calibrated": CalibratedTable,
 }

@@ -110,10 +110,22 @@ class RunResult:
                 "span_effects": "3d-model" if three_d else self.case.simulation.span_effects,
                 "note": span.note(self.case, three_d)}
 
+    @property
+    def thrust_gain_std(self) -> float | None:
+        """One sigma of the gain where the model states its thrusts' (ln-sigmas in quadrature), else None."""
+        sym, mor = (self.metrics.get(f, {}) for f in FOILS)
+        if "mean_thrust_n_std" not in sym or "mean_thrust_n_std" not in mor:
+            return None
+        rel = lambda m: m["mean_thrust_n_std"] / abs(m["mean_thrust_n"]) if m["mean_thrust_n"] else 0.0  # noqa: E731
+        return abs(self.thrust_gain) * float(np.hypot(rel(sym), rel(mor)))
+
     def as_json(self) -> dict:
-        return {"case": as_json(self.case), "derived": self.derived.as_json(), "model": self.model,
-                "polars": self.case.simulation.polars, "foils": self.metrics,
-                "thrust_gain": self.thrust_gain, "span": self.span}
+        out = {"case": as_json(self.case), "derived": self.derived.as_json(), "model": self.model,
+               "polars": self.case.simulation.polars, "foils": self.metrics,
+               "thrust_gain": self.thrust_gain, "span": self.span}
+        if self.thrust_gain_std is not None:
+            out["thrust_gain_std"] = self.thrust_gain_std
+        return out
 
     def to_xarray(self):
         """xarray.Dataset over (foil, time): the histories, the motion (heave_m, pitch_deg,
@@ -163,8 +175,11 @@ def run_case(case: Case, model: str | models.Model | None = None, foils: tuple[s
 def foil_metrics(case: Case, foil: str, history: History, derived: Derived) -> dict[str, float]:
     """Cycle metrics of one foil; an energy-extracting foil (mean power < 0 beyond the round-off
     of a zero-mean power, 1e-9 of its mean magnitude) adds `extraction_efficiency` and
-    `swept_height_m` (metrics.extraction)."""
+    `swept_height_m` (metrics.extraction); a model that states its uncertainty (History.extra
+    "relative_std": metric -> one sigma over |value|) adds NAME_std."""
     out = metrics.as_floats(metrics.cycle_metrics(history, case.flow.density, case.foil.chord, case.foil.span))
+    for k, rel in history.extra.get("relative_std", {}).items():   # a model's one-sigma uncertainties
+        out[f"{k}_std"] = abs(out[k]) * float(np.asarray(rel).squeeze())
     if out["mean_power_w"] < -1e-9 * float(np.mean(np.abs(history.power[..., history.measured]))):
         motion = motion_for(case, foil, derived)
         out.update(metrics.as_floats(metrics.extraction(history, motion, case.flow.density, case.foil.chord,

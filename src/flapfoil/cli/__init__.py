@@ -41,4 +41,4 @@ def main():
     sys.exit(code if isinstance(code, int) else 0)
 
 
-from . import case_cmd, polar, run, sweep, optimize, design, vehicle, validate, wake, waves, rig, explore, cfd  # noqa: E402,F401  (register the commands)
+from . import case_cmd, polar, run, sweep, optimize, design, vehicle, validate, wake, waves, rig, explore, cfd, calibrate  # noqa: E402,F401  (register the commands)

@@ -5,11 +5,11 @@ registering one here makes it available to `flapfoil run --model NAME`, sweeps a
 model's functions and declared traits, which the runner, sweeps, the span wrapper and the
 tools take. A model module declares (all optional but `simulate`): `cycle_metrics` (a batch
 path from motion parameters to cycle metrics), FINITE_CAMBER_RATE, THREE_DIMENSIONAL,
-ADDED_MASS_IN_LOADS, REFERENCE (see `Model`), `concurrent_runs(options)`, `stop()` and `quiet()`
-(external solvers; `quiet()`: a context in which they show no progress display of their own, as
-inside a sweep), and, if it can run without the section polar, `needs_polars(options) -> bool`
-(absent: it always needs one; then `polars` is None when it does not) and `POLAR_FREE`, the
-setting that makes it polar-free ("" when it never reads one)."""
+ADDED_MASS_IN_LOADS, REFERENCE, CALIBRATED (see `Model`), `concurrent_runs(options)`, `stop()`
+and `quiet()` (external solvers; `quiet()`: a context in which they show no progress display of
+their own, as inside a sweep), and, if it can run without the section polar,
+`needs_polars(options) -> bool` (absent: it always needs one; then `polars` is None when it does
+not) and `POLAR_FREE`, the setting that makes it polar-free ("" when it never reads one)."""
 
 from __future__ import annotations
 
@@ -29,6 +29,7 @@ MODELS: dict[str, tuple[str, str | None]] = {
     "ldvm": ("flapfoil.models.ldvm", "ldvm"),
     "uvlm": ("flapfoil.models.uvlm", "uvlm"),
     "cfd": ("flapfoil.models.cfd", "cfd"),
+    "calibrated": ("flapfoil.models.calibrated", "calibrated"),
 }
 
 
@@ -52,6 +53,8 @@ class Model:
     added_mass_in_loads: bool = False
     #: a slow reference solver (minutes per run), checked against the fast models, not with them
     reference: bool = False
+    #: fitted to the CFD reference set (a base model corrected): not one of the fast models compared with it
+    calibrated: bool = False
 
     def needs_polars(self, options=None) -> bool:
         """Whether the model reads the section polar with these options (its own table's)."""
@@ -80,7 +83,8 @@ def _resolve(name: str) -> Model:
     module = module_of(name)
     bare = Model(name, module, module.simulate, getattr(module, "cycle_metrics", None), MODELS[name][1],
                  **{key: getattr(module, key.upper(), False) for key in
-                    ("finite_camber_rate", "three_dimensional", "added_mass_in_loads", "reference")})
+                    ("finite_camber_rate", "three_dimensional", "added_mass_in_loads", "reference",
+                                  "calibrated")})
     simulate = with_span_effects(bare)
     batch = None if bare.cycle_metrics is None else with_span_effects_on_metrics(bare.cycle_metrics, simulate)
     return replace(bare, simulate=simulate, cycle_metrics=batch)
@@ -111,9 +115,10 @@ def trait(name: str, attribute: str, default):
 
 def fast_models(two_dimensional: bool = False) -> list[str]:
     """The registered models cheap enough for validation grids and the shared model tests
-    (all but the REFERENCE solvers, which are checked against them instead); only the 2D
+    (all but the REFERENCE solvers, which are checked against them instead, and the CALIBRATED
+    model, fitted to those); only the 2D
     ones (not THREE_DIMENSIONAL) when `two_dimensional`, to compare with the 2D CFD."""
-    return [name for name in MODELS if not resolve(name).reference
+    return [name for name in MODELS if not resolve(name).reference and not resolve(name).calibrated
             and not (two_dimensional and resolve(name).three_dimensional)]
 
 

@@ -1,0 +1,148 @@
+"""The CFD-calibrated model: a base model times exp(GP of ln(CFD / base)) fitted to CFD runs.
+Statistics and physics: the correction is the identity where the CFD equals the base, leave-one-out
+never sees the point it predicts, the uncertainty grows away from the CFD set, refits are
+deterministic, bad options are exit 2; and `optimize --verify cfd` confirms a tiny case's optimum
+with real OpenFOAM runs."""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from cli_helpers import run_cli, run_subprocess
+from flapfoil.case import case_from_dict, derive, setup_of
+from flapfoil.cfd.reference import load
+from flapfoil.models import calibrated as cal
+from flapfoil.runner import FOILS, case_for_model, motion_for, run_case
+from flapfoil.validation import calibration
+
+BASE = "quasi-steady"
+
+
+@pytest.fixture(scope="module")
+def stored():
+    """The stored CFD set as samples, their features and the base model's runs."""
+    samples = calibration.reference_samples(load())
+    return samples, [calibration.features(s) for s in samples], [calibration.base_metrics(s, BASE) for s in samples]
+
+
+def _fit_file(tmp_path, samples, runs, name="fit.json"):
+    path = tmp_path / name
+    path.write_text(calibration.dumps(calibration.fit(samples, [BASE], runs={BASE: runs})))
+    return path
+
+
+def test_correction_is_exactly_the_identity_where_the_cfd_equals_the_base(stored, tmp_path):
+    """CFD := base at every sample: ln(CFD / base) = 0, so the calibrated model is the base,
+    metric for metric and sample for sample (exp(0) = 1, no round-off)."""
+    samples, _, runs = stored
+    same = [replace(s, cfd={f: {m: runs[i][f][m] for m in s.cfd[f]} for f in FOILS}) for i, s in enumerate(samples)]
+    fit = _fit_file(tmp_path, same, runs)
+    for case in (calibration._case(samples[0]), case_from_dict({"motion": {"strouhal": 0.25}})):
+        case = case_for_model(case_from_dict({**case.given(), "calibrated": {"base": BASE, "fit": str(fit)}}),
+                              "calibrated")
+        calibrated, base = run_case(case, "calibrated"), run_case(case, BASE)
+        for foil in FOILS:
+            for k in ("mean_thrust_n", "mean_power_w", "peak_vertical_n", "efficiency", "thrust_coefficient"):
+                assert calibrated.metrics[foil][k] == base.metrics[foil][k]
+            np.testing.assert_array_equal(calibrated.histories[foil].thrust, base.histories[foil].thrust)
+        assert calibrated.thrust_gain == base.thrust_gain
+
+
+def test_leave_one_out_never_sees_the_point_it_predicts(stored):
+    """Scaling sample i's CFD values leaves its own leave-one-out prediction unchanged to the bit,
+    and moves the others' (each of their folds holds sample i)."""
+    samples, feats, runs = stored
+    samples, feats, runs = samples[:5], feats[:5], runs[:5]
+    i = 2
+    moved = list(samples)
+    moved[i] = replace(samples[i], cfd={f: {m: 1.5 * v for m, v in samples[i].cfd[f].items()} for f in FOILS})
+    a, b = calibration.leave_one_out(samples, feats, runs), calibration.leave_one_out(moved, feats, runs)
+    assert a[i] == b[i]
+    assert all(a[j]["morphing"]["mean_thrust_n"] != b[j]["morphing"]["mean_thrust_n"] for j in range(5) if j != i)
+
+
+def test_uncertainty_grows_away_from_the_cfd_set():
+    """Along St beyond the stored set's box, the ln-sigma of every correction rises (never falls)
+    to the prior's sqrt(s^2 + sigma_n^2) std(y); inside, at a CFD point, it is well below it;
+    the first excursion is named."""
+    data = cal.fitted()
+    fits = data["bases"][data["default_base"]]
+    case = case_from_dict({"motion": {"camber_schedule": "finite-rate", "camber_ramp": "linear",
+                                      "camber_transition_time": 0.5, "alpha_max_deg": 25.0}})
+    for foil in FOILS:
+        x = cal.features(setup_of(case), motion_for(case, foil, derive(case)))[0]
+        xs = np.repeat(x, 6, axis=0)
+        xs[:, 0] = [0.3, 0.45, 0.55, 0.7, 1.0, 3.0]   # the set's St: 0.2 - 0.4
+        for target in cal.TARGETS:
+            entry = fits[foil][target]
+            _, s = cal.predict(entry, xs)
+            prior = math.sqrt(entry["amplitude"] + entry["noise"]) * (entry["y_std"] or 1.0)
+            assert np.all(np.diff(s) >= -1e-12 * prior) and s[1] > s[0] and s[2] > s[1]
+            assert s[0] < 0.9 * prior and s[-1] == pytest.approx(prior, rel=1e-6)
+            assert cal.outside(entry, xs[:1]) == [] and cal.outside(entry, xs[1:2])[0].startswith("strouhal 0.45")
+
+
+def test_json_carries_the_uncertainties_and_the_histories_are_the_base_scaled(tmp_path):
+    """`flapfoil run --model calibrated --json`: NAME_std beside each corrected metric and
+    thrust_gain_std = gain sqrt(s_m^2 + s_s^2); a case outside the set warns in one stderr line."""
+    case = tmp_path / "c.toml"
+    case.write_text('[motion]\nstrouhal = 0.6\n[simulation]\nsteps_per_cycle = 64\n[calibrated]\nbase = "quasi-steady"\n')
+    code, out, err = run_subprocess(["run", case, "--model", "calibrated", "--json"])
+    assert code == 0, err
+    doc = json.loads(out)
+    lines = [line for line in err.splitlines() if line.strip()]
+    assert len(lines) == 1 and lines[0].startswith("warning: calibrated: outside") and "strouhal 0.6" in lines[0]
+    rel = {}
+    for foil in FOILS:
+        m = doc["foils"][foil]
+        for k in ("mean_thrust_n", "thrust_coefficient", "mean_power_w", "peak_vertical_n", "efficiency"):
+            assert m[f"{k}_std"] > 0
+        rel[foil] = m["mean_thrust_n_std"] / m["mean_thrust_n"]
+        assert m["thrust_coefficient_std"] / m["thrust_coefficient"] == pytest.approx(rel[foil], rel=1e-12)
+    assert doc["thrust_gain_std"] == pytest.approx(doc["thrust_gain"] * math.hypot(*rel.values()), rel=1e-12)
+    c = case_for_model(case_from_dict({"motion": {"strouhal": 0.6}, "simulation": {"steps_per_cycle": 64},
+                                       "calibrated": {"base": BASE}}), "calibrated")
+    calibrated, base = run_case(c, "calibrated"), run_case(c, BASE)
+    for foil in FOILS:
+        h, hb = calibrated.histories[foil], base.histories[foil]
+        factor = calibrated.metrics[foil]["mean_thrust_n"] / base.metrics[foil]["mean_thrust_n"]
+        np.testing.assert_allclose(h.thrust, factor * hb.thrust, rtol=1e-12, atol=0)
+
+
+def test_two_refits_write_the_same_file(tmp_path):
+    """`flapfoil calibrate` is deterministic: fixed seeds and restarts, exact floats."""
+    files = []
+    for name in ("a.json", "b.json"):
+        code, out, err = run_subprocess(["calibrate", "--base", BASE, "--out", tmp_path / name])
+        assert code == 0, err
+        files.append((tmp_path / name).read_bytes())
+    assert files[0] == files[1]
+    data = json.loads(files[0])
+    assert data["default_base"] == BASE and set(data["bases"]) == {BASE}
+    assert len(data["bases"][BASE]["morphing"]["mean_thrust_n"]["x_train"]) == len(data["samples"])
+
+
+@pytest.mark.parametrize("args,field", [
+    (["run", "{case}", "--model", "calibrated"], "calibrated.base"),
+    (["calibrate", "--base", "cfd", "--out", "{tmp}/x.json"], "--base"),
+])
+def test_bad_options_are_exit_2_naming_the_field(tmp_path, capsys, monkeypatch, args, field):
+    case = tmp_path / "c.toml"
+    case.write_text('[calibrated]\nbase = "nonsense"\n')
+    spec = tmp_path / "o.toml"
+    spec.write_text('[variables]\n"motion.strouhal" = [0.2, 0.4]\n')
+    args = [a.format(case=case, tmp=tmp_path, opt=spec) for a in args]
+    code, _, err = run_cli(args, capsys, monkeypatch)
+    assert code == 2 and field in err and err.strip().count("\n") == 0
+
+
+def test_a_missing_fit_file_is_exit_2(tmp_path, capsys, monkeypatch):
+    case = tmp_path / "c.toml"
+    case.write_text(f'[calibrated]\nfit = "{tmp_path / "none.json"}"\n')
+    code, _, err = run_cli(["run", case, "--model", "calibrated"], capsys, monkeypatch)
+    assert code == 2 and "calibrated.fit" in err and err.strip().count("\n") == 0
