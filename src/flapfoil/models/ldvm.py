@@ -2,8 +2,8 @@
 JFM 751, 2014) on large-angle unsteady thin-aerofoil theory (Ramesh et al., TCFD 27, 2013),
 with the camber line of the section family at delta(t) (docs/ldvm.md). The march is compiled
 (models.ldvm_kernel). Loads on the foil (e_n = (sin theta, cos theta), e_t = (cos theta, -sin theta)):
-    F = N e_n + (F_t - S) e_t,   T = -F_x,   F_v = F_y,   S = rho pi c U^2 A_0^2 (|A_0| <= LESP_crit)
-plus the viscous drag D_f = q c s Cd_f along the inflow, Cd_f the polar's Cd at alpha = 0 (or
+    F = N e_n + (F_t - S) e_t,   T = -F_x,   F_v = F_y,   S = eta_s rho pi c U^2 A_0^2 (|A_0| <= LESP_crit)
+with the suction efficiency eta_s (1 inviscid; sized on the CFD's heave runs) and the viscous drag D_f = q c s Cd_f along the inflow, Cd_f the polar's Cd at alpha = 0 (or
 laminar flat plate 2 * 1.328 / sqrt(Re)); P_heave = -F_v h_dot, P_pitch = -M theta_dot,
 P_camber = -int dp eta_dot.
 """
@@ -27,6 +27,9 @@ FOURIER_TERMS = 40             # A_0 .. A_39
 #: does not yet agree with the LUDVM peer (docs/ldvm.md: its LEVs stay at the leading edge and the
 #: mean input power of the paper's case turns negative), so it is opt-in until that is found.
 DEFAULT_LESP_CRIT = 1e3
+#: suction realised at Re 1e4: the CFD's small-amplitude heave at k = 1 and 2 (docs/cfd.md) gives
+#: 0.75 and 0.73 of this model's suction once the friction drag is taken off
+SUCTION_EFFICIENCY = 0.74
 
 
 class LdvmTable(CaseTable):
@@ -34,7 +37,10 @@ class LdvmTable(CaseTable):
 
     lesp_crit: float | None = Field(None, gt=0, le=1e3, description="critical leading-edge suction parameter "
                                     "(absent: 1e3, no LEV shedding: docs/ldvm.md)")
-    viscous_drag: bool = Field(True, description="add skin-friction drag (friction); false: inviscid")
+    viscous_drag: bool = Field(True, description="add skin-friction drag (friction) and realise only "
+                               "suction_efficiency of the leading-edge suction; false: inviscid")
+    suction_efficiency: float = Field(SUCTION_EFFICIENCY, ge=0, le=1, description="share of the leading-edge "
+                                      "suction a viscous flow realises (with viscous_drag)")
     friction: Literal["polar", "flat-plate"] = Field(
         "polar", description="skin friction: the polar's Cd at alpha = 0, or laminar flat plate 2 * 1.328 / sqrt(Re)")
     core_over_chord: float = Field(0.02, gt=0, le=0.5, description="Vatistas vortex core radius / c")
@@ -139,6 +145,8 @@ def simulate(setup, motion, polars) -> History:
                               one.pivot, one.density, lesps[i])
     col = lambda j: loads[..., j].reshape(shape) * setup.span  # noqa: E731
     normal, suction, chordwise, moment = col(k.NORMAL), col(k.SUCTION), col(k.CHORDWISE), col(k.MOMENT)
+    if options.viscous_drag:
+        suction = suction * options.suction_efficiency
     st, ct = np.sin(motion.theta), np.cos(motion.theta)
     tangential = chordwise - suction
     thrust_n, vertical_n = -normal * st, normal * ct
