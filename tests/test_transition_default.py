@@ -86,6 +86,6 @@ def test_json_shows_what_was_read_and_what_was_used(tmp_path, capsys, monkeypatc
     doc = json.loads(out)
     assert doc["case"]["motion"]["camber_transition_time"] is None
     assert doc["derived"]["camber_transition_time_s"] == 0.25
-    code, out, err = run_cli(["run", "--json"], capsys, monkeypatch)     # sign-pitch: not applicable
+    code, out, err = run_cli(["run", "--json"], capsys, monkeypatch)     # sign-pitch: what finite-rate would use
     assert code == 0, err
-    assert json.loads(out)["derived"]["camber_transition_time_s"] is None
+    assert json.loads(out)["derived"]["camber_transition_time_s"] == 0.5

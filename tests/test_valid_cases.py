@@ -35,14 +35,14 @@ PROFILE = "valid-cases-long" if os.environ.get("HYPOTHESIS_PROFILE") == "long" e
 
 FAST = models.fast_models(two_dimensional=True)
 #: models whose start leaves a transient in the measured cycles, hence a mean vertical force on
-#: the symmetric foil, as a fraction of its peak: the wake starts from rest (measured up to panel
-#: 0.9 %, ldvm 2.0 % with no settling cycle); the stall states, warmed up by repeating the first
-#: cycle, settle slowly at 8 steps a cycle (7e-6 measured; 1e-13 from 16 steps on)
-TRANSIENT = {"panel": 0.05, "ldvm": 0.05, "dynamic-stall": 1e-4}
+#: the symmetric foil, as a fraction of its peak, (with settling cycles, without): the wake starts
+#: from rest (measured up to 1.1 % after one or two settling cycles, 5.1 % without: panel and
+#: ldvm, 3 deg of pure pitch at k = pi on 8 steps); the stall states, warmed up by repeating the
+#: first cycle, settle slowly at 8 steps a cycle (7e-6 measured; 1e-13 from 16 steps on)
+TRANSIENT = {"panel": (0.03, 0.1), "ldvm": (0.03, 0.1), "dynamic-stall": (1e-4, 1e-4)}
 EXACT = 1e-9              # the periodic models: round-off
-#: derived values that are null where not applicable (St of pure pitch; the transition time
-#: unless the schedule is finite-rate)
-MAY_BE_NULL = {"strouhal", "camber_transition_time_s"}
+#: derived values that are null where not applicable (St of pure pitch)
+MAY_BE_NULL = {"strouhal"}
 
 
 @st.composite
@@ -114,7 +114,7 @@ def check_case(model: str, tables: dict, path) -> tuple[int, dict | None]:
         assert isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v), (name, v)
     sym = doc["foils"]["symmetric"]
     if tables["simulation"]["steps_per_cycle"] % 2 == 0:     # half a period is a whole number of steps
-        tol = TRANSIENT.get(model, EXACT)
+        tol = TRANSIENT.get(model, (EXACT, EXACT))[tables["simulation"]["settle_cycles"] == 0]
         scale = 0.5 * 1000.0 * 0.1**2 * 0.1 * 0.1             # q c s of the paper's foil, N
         assert abs(sym["mean_vertical_n"]) <= tol * sym["peak_vertical_n"] + 1e-12 * scale, sym
     return code, doc

@@ -166,8 +166,7 @@ class Case(_Table):
 @dataclass(frozen=True)
 class Derived:
     """Values that follow from the case (SI, radians); NaN where not applicable
-    (St of a pure-pitch case, h0 = 0; the camber transition time unless the schedule is
-    finite-rate), null in JSON."""
+    (St of a pure-pitch case, h0 = 0), null in JSON."""
 
     frequency_hz: float
     strouhal: float
@@ -176,7 +175,7 @@ class Derived:
     alpha_max: float
     reynolds: float
     reduced_frequency: float
-    camber_transition_time: float    # finite-rate: the given time, or a tenth of the period
+    camber_transition_time: float    # of a finite-rate schedule: the given time, or a tenth of the period
 
     def as_json(self) -> dict[str, float | None]:
         return {"frequency_hz": self.frequency_hz, "strouhal": None if math.isnan(self.strouhal) else self.strouhal,
@@ -260,12 +259,12 @@ def derive_batch(case: Case, values: dict | None = None, n: int | None = None) -
                 theta0[i] = kinematics.pitch_from_alpha_max(target[i], U[i], f[i], h0[i], psi[i])
             except ValueError as err:
                 errors[i] = f"motion.alpha_max_deg: {err}"
-    tau = np.full(n, np.nan)
-    if case.motion.camber_schedule == "finite-rate" and get("motion.camber_transition_time") is None:
-        usable = np.isfinite(f) & (f > 0)
+    if get("motion.camber_transition_time") is None:
+        tau, usable = np.full(n, np.nan), np.isfinite(f) & (f > 0)
         tau[usable] = tenth_of_period(f[usable])
-    elif case.motion.camber_schedule == "finite-rate":
+    else:
         tau = np.array(arr(get("motion.camber_transition_time")))
+    if case.motion.camber_schedule == "finite-rate" and get("motion.camber_transition_time") is not None:
         for i in np.flatnonzero((tau * f >= 0.5) & (errors == "")):
             errors[i] = (f"motion.camber_transition_time: {tau[i]:g} s must be shorter "
                          f"than half a period ({0.5 / f[i]:g} s)")
@@ -295,11 +294,10 @@ def motion_parameters(case: Case, derived: Derived | None = None, schedule: str 
     get = lambda path: field_value(case, path, values)  # noqa: E731
     switch = get("motion.camber_switch_phase_deg")
     symmetric = schedule == "none"
-    schedule = schedule or case.motion.camber_schedule
     return kinematics.MotionParameters(
         speed=get("flow.speed"), frequency=d.frequency_hz, heave_amplitude=d.heave_amplitude,
         pitch_amplitude=d.pitch_amplitude, heave_phase=np.radians(get("motion.phase_deg")),
-        schedule=schedule, transition_time=d.camber_transition_time if schedule == "finite-rate" else 0.0,
+        schedule=schedule or case.motion.camber_schedule, transition_time=d.camber_transition_time,
         switch_phase=None if switch is None else np.radians(switch), camber_ramp=case.motion.camber_ramp,
         pitch_bias=np.radians(get("motion.pitch_bias_deg")),
         camber_scale=0.0 if symmetric else get("motion.camber_scale"),
