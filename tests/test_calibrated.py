@@ -130,6 +130,8 @@ def test_two_refits_write_the_same_file(tmp_path):
 @pytest.mark.parametrize("args,field", [
     (["run", "{case}", "--model", "calibrated"], "calibrated.base"),
     (["calibrate", "--base", "cfd", "--out", "{tmp}/x.json"], "--base"),
+    (["optimize", "{opt}", "--verify", "xfoil"], "--verify"),
+    (["optimize", "{opt}", "--verify", "cfd", "--budget", "0"], "--budget"),
 ])
 def test_bad_options_are_exit_2_naming_the_field(tmp_path, capsys, monkeypatch, args, field):
     case = tmp_path / "c.toml"
@@ -146,3 +148,71 @@ def test_a_missing_fit_file_is_exit_2(tmp_path, capsys, monkeypatch):
     case.write_text(f'[calibrated]\nfit = "{tmp_path / "none.json"}"\n')
     code, _, err = run_cli(["run", case, "--model", "calibrated"], capsys, monkeypatch)
     assert code == 2 and "calibrated.fit" in err and err.strip().count("\n") == 0
+
+
+#: A tiny real case (tests/test_cfd.py's TINY: one cycle of T = 0.1 s at Re = 1000, about 430 solver
+#: steps per foil), XFOIL polars for the base (NeuralFoil starts at Re 3000); a peak-force limit the
+#: quasi-steady base keeps and the CFD does not (its added mass at f = 10 Hz).
+VERIFY = """
+[optimize]
+objective = "thrust"
+maxiter = 2
+popsize = 4
+polish = false
+[base.motion]
+frequency_hz = 10.0
+heave_over_chord = 0.02
+pitch_amplitude_deg = 3.0
+camber_transition_time = 0.02
+[base.flow]
+viscosity = 1e-5
+[base.simulation]
+cycles = 1
+settle_cycles = 0
+steps_per_cycle = 64
+polars = "xfoil"
+[base.cfd]
+mesh = "coarse"
+domain_chords = 6
+[base.calibrated]
+base = "quasi-steady"
+[variables]
+"motion.pitch_amplitude_deg" = [2.0, 4.0]
+[constraints]
+peak_vertical_n = 1.0
+"""
+
+
+@pytest.mark.xdist_group("cfd-long")
+def test_optimize_verify_cfd_confirms_with_real_cfd_runs_and_refits(tmp_path):
+    """budget 2: the CFD runs the calibrated optimum; the JSON gives it beside the prediction, feasible
+    only where the CFD's own numbers meet the limit; the runs go to OUT/cfd_runs.json, and a refit
+    with them predicts the verified point within 2 sigma and closer than the fit before its run."""
+    spec = tmp_path / "opt.toml"
+    spec.write_text(VERIFY)
+    out = tmp_path / "out"
+    code, text, err = run_subprocess(["optimize", spec, "--verify", "cfd", "--budget", "2", "--out", out, "--json"])
+    assert code == 0, err
+    doc = json.loads(text)
+    assert {"optimum", "predicted", "cfd", "feasible", "iterations"} <= set(doc)
+    assert 1 <= len(doc["iterations"]) <= 2 and err.count("iteration ") == len(doc["iterations"])
+    for key in ("predicted", "cfd"):
+        assert all(doc[key]["foils"][f]["mean_thrust_n"] > 0 for f in FOILS) and doc[key]["thrust_gain"] > 0
+    assert doc["predicted"]["thrust_gain_std"] > 0 and doc["predicted"]["foils"]["morphing"]["peak_vertical_n_std"] > 0
+    peak = doc["cfd"]["foils"]["morphing"]["peak_vertical_n"]
+    assert doc["feasible"] == (peak <= 1.0)
+    assert all(it["feasible"] == (it["cfd"]["morphing"]["peak_vertical_n"] <= 1.0) for it in doc["iterations"])
+    runs = json.loads((out / "cfd_runs.json").read_text())
+    assert len(runs) == len(doc["iterations"])
+    assert all(runs[0]["cfd"]["morphing"][k] == v for k, v in doc["iterations"][0]["cfd"]["morphing"].items())
+    first = doc["iterations"][0]
+    refit = tmp_path / "refit.json"
+    code, _, err = run_subprocess(["calibrate", "--samples", out / "cfd_runs.json", "--base", BASE, "--out", refit])
+    assert code == 0, err
+    tables = calibration.load_samples(out / "cfd_runs.json")[0].case
+    case = case_for_model(case_from_dict({**tables, "calibrated": {"base": BASE, "fit": str(refit)}}), "calibrated")
+    after = run_case(case, "calibrated").metrics["morphing"]
+    cfd = first["cfd"]["morphing"]["mean_thrust_n"]
+    sigma = after["mean_thrust_n_std"] / after["mean_thrust_n"]
+    assert abs(math.log(after["mean_thrust_n"] / cfd)) <= 2 * sigma
+    assert abs(after["mean_thrust_n"] - cfd) < abs(first["predicted"]["morphing"]["mean_thrust_n"] - cfd)

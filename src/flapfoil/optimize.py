@@ -117,6 +117,17 @@ def constraint_values(res: dict, foil: str) -> dict[str, np.ndarray]:
             "heave_speed": 2 * np.pi * res["frequency_hz"] * res["heave_amplitude_m"]}
 
 
+def objective(problem: Problem, res: dict) -> np.ndarray:
+    """J = sum_k w_k m_k at each point of an `evaluate` result."""
+    return sum(w * _value(res, k, problem.foil) for k, w in problem.weights.items())
+
+
+def feasible(problem: Problem, res: dict) -> bool:
+    """Whether the first point of `res` ran and meets every constraint (to round-off)."""
+    cons = {k: float(v[0]) for k, v in constraint_values(res, problem.foil).items()}
+    return bool(res["error"][0] == "" and all(cons[k] <= lim * (1 + 1e-9) for k, lim in problem.constraints.items()))
+
+
 class Evaluator:
     """Vectorised objective: (n_var, S) candidates -> (S,) values to minimise."""
 
@@ -129,7 +140,7 @@ class Evaluator:
         self.scale = abs(j) if np.isfinite(j) and j != 0 else 1.0
 
     def objective(self, res: dict) -> np.ndarray:
-        return sum(w * _value(res, k, self.p.foil) for k, w in self.p.weights.items())
+        return objective(self.p, res)
 
     def results(self, x: np.ndarray) -> dict:
         x = np.asarray(x, float)   # (n_var, S)
@@ -179,8 +190,7 @@ def run(problem: Problem, executor=None, progress=None) -> dict:
     cons = {k: float(v[0]) for k, v in constraint_values(res, problem.foil).items()}
     return {"variables": dict(zip(ev.paths, map(float, x))), "objective": float(-fun),
             "weights": problem.weights, "foil": problem.foil,
-            "feasible": bool(res["error"][0] == "" and all(cons[k] <= lim * (1 + 1e-9)
-                                                           for k, lim in problem.constraints.items())),
+            "feasible": feasible(problem, res),
             "constraints": {k: {"value": cons[k], "limit": problem.constraints.get(k)} for k in CONSTRAINTS},
             "derived": {k: float(res[k][0]) for k in ("frequency_hz", "strouhal", "theta0_deg",
                                                        "alpha_max_deg", "reynolds", "heave_amplitude_m")},

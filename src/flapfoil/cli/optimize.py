@@ -34,6 +34,20 @@ def print_result(result: dict, console: Console):
     console.print(f"thrust gain (morphing / symmetric): {result['thrust_gain']:.4g}")
 
 
+def print_verified(result: dict):
+    """The CFD-verified optimum: its variables, then predicted beside CFD numbers."""
+    typer.echo(f"CFD-verified optimum ({result['cfd_runs']} CFD runs, base {result['base']}; feasible by the CFD: "
+               f"{result['feasible']}): " + ", ".join(f"{k} {v:.5g}" for k, v in result["optimum"].items()))
+    pred, cfd = result["predicted"], result["cfd"]
+    for foil in ("symmetric", "morphing"):
+        p, c = pred["foils"][foil], cfd["foils"][foil]
+        typer.echo(f"  {foil}: thrust {p['mean_thrust_n'] * 1e3:.4g} +- {p['mean_thrust_n_std'] * 1e3:.2g} mN "
+                   f"predicted, {c['mean_thrust_n'] * 1e3:.4g} mN CFD; peak |vertical| "
+                   f"{p['peak_vertical_n'] * 1e3:.4g} predicted, {c['peak_vertical_n'] * 1e3:.4g} mN CFD")
+    typer.echo(f"  thrust gain: {pred['thrust_gain']:.3f} +- {pred['thrust_gain_std']:.3f} predicted, "
+               f"{cfd['thrust_gain']:.3f} CFD")
+
+
 @app.command()
 def optimize(definition: Path = typer.Argument(..., help="optimisation file (TOML): [optimize], [base.*], [variables], [constraints]"),
              out: Path = typer.Option(Path("optimize_out"), "--out", help="folder for optimum.json and convergence.png"),
@@ -41,16 +55,39 @@ def optimize(definition: Path = typer.Argument(..., help="optimisation file (TOM
              dask: Optional[str] = typer.Option(None, "--dask", help="'local': start a Dask LocalCluster"),
              workers: Optional[int] = typer.Option(None, "--workers", help="workers of --dask local"),
              scheduler: Optional[str] = typer.Option(None, "--scheduler", help="Dask scheduler tcp://HOST:PORT"),
+             verify: Optional[str] = typer.Option(None, "--verify", help="cfd: optimise on the CFD-calibrated model, "
+                                                  "confirm with the CFD, refit, repeat (docs/calibrated.md)"),
+             budget: int = typer.Option(6, "--budget", help="--verify: at most N CFD runs"),
              json_out: bool = typer.Option(False, "--json", help="print the result as one JSON object")):
     """Maximise thrust, efficiency, thrust gain or a weighted mix over motion variables."""
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
     from .. import optimize as opt
+    from ..errors import InputError
     from ..sweep.executors import make_executor
 
+    if verify not in (None, "cfd"):
+        raise InputError(f"--verify: {verify!r}; allowed: cfd")
+    if budget < 1:
+        raise InputError(f"--budget: must be an integer >= 1 (got {budget})")
     problem = opt.load_problem(definition)
     folder = out_dir(out)
     executor = make_executor(processes, dask, scheduler, workers)
+    if verify:
+        from ..validation.verify import verify as run_verified
+
+        try:
+            result = run_verified(problem, folder, budget, executor,
+                                  echo=lambda line: typer.echo(line, err=json_out))
+        finally:
+            executor.close()
+        write_atomic(folder / "verified.json", dumps(result))
+        if json_out:
+            typer.echo(dumps(result))
+        else:
+            print_verified(result)
+            typer.echo(f"saved {folder / 'verified.json'}")
+        return
     try:
         with Progress(TextColumn("generation"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
                       transient=json_out) as bar:

@@ -1,0 +1,130 @@
+"""`flapfoil optimize --verify cfd`: optimise on the CFD-calibrated model, confirm with the CFD,
+refit, repeat (docs/calibrated.md).
+
+Iteration k: the calibrated model (fitted to the stored CFD set plus the runs so far) is optimised
+under the problem's constraints; the CFD runs the best candidate through the sweep machinery (so
+a Dask cluster can run it); the run joins the samples and the model is refitted. The loop stops
+when the budget of CFD runs is spent or the CFD-verified best stops improving (a feasible CFD
+objective no better than the best so far by IMPROVEMENT). The optimum reported is the best
+candidate whose CFD numbers meet every constraint; with none, the best candidate, marked infeasible.
+"""
+
+from __future__ import annotations
+
+import copy
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+
+from .. import optimize as opt
+from ..case import case_from_dict
+from ..runner import FOILS, run_case
+from ..sweep.spec import case_data
+from . import calibration
+
+IMPROVEMENT = 1e-3
+SAMPLES = "cfd_runs.json"
+
+
+def _with_model(tables: dict, model: str, **extra) -> dict:
+    out = copy.deepcopy(tables)
+    out.setdefault("simulation", {})["model"] = model
+    out.pop("calibrated", None)
+    for table, values in extra.items():
+        out[table] = values
+    return out
+
+
+def cfd_run(tables: dict, axis: str, folder: Path, executor=None) -> dict:
+    """The CFD of one case (tables) as `flapfoil run --json` shapes it (case, derived, model,
+    foils, thrust_gain), run as a one-point sweep over `axis` (a dotted path the tables set;
+    sweep.driver: per-foil tasks on the executor)."""
+    from ..sweep.driver import run_sweep
+    from ..sweep.evaluate import DERIVED
+    from ..sweep.spec import spec_from_dict
+    from ..metrics import KEYS
+
+    case = case_from_dict(tables, "cfd candidate")
+    table, key = axis.split(".")
+    spec = spec_from_dict({"base": tables, "axes": {axis: [tables[table][key]]}}, "cfd candidate")
+    ds, _ = run_sweep(spec, folder, executor)
+    error = str(np.asarray(ds["error"].values).reshape(-1)[0])
+    if error:
+        raise RuntimeError(f"CFD run at the candidate failed: {error}")
+    one = lambda v: float(np.asarray(v).reshape(-1)[0])  # noqa: E731
+    foils = {f: {k: one(ds[k].sel(foil=f).values) for k in KEYS} for f in FOILS}
+    derived = {k: one(ds[k].values) if k in ds else one(ds[key].values) for k in DERIVED}
+    return {"case": case.given(), "derived": derived, "model": "cfd", "foils": foils,
+            "thrust_gain": foils["morphing"]["mean_thrust_n"] / foils["symmetric"]["mean_thrust_n"]}
+
+
+def _res(run: dict) -> dict:
+    """A run's numbers in the layout of an `evaluate` result (one point), for the objective and constraints."""
+    res = {f"{f}.{k}": np.array([v]) for f in FOILS for k, v in run["foils"][f].items()}
+    res.update({k: np.array([v]) for k, v in run["derived"].items()})
+    res["thrust_gain"] = np.array([run["thrust_gain"]])
+    res["error"] = np.array([""], dtype=object)
+    return res
+
+
+def _summary(run: dict) -> dict:
+    keys = ("mean_thrust_n", "mean_thrust_n_std", "thrust_coefficient", "peak_vertical_n", "efficiency")
+    out = {f: {k: run["foils"][f][k] for k in keys if k in run["foils"][f]} for f in FOILS}
+    out["thrust_gain"] = run["thrust_gain"]
+    if "thrust_gain_std" in run:
+        out["thrust_gain_std"] = run["thrust_gain_std"]
+    return out
+
+
+def _better(a: dict, b: dict | None) -> bool:
+    """Whether run `a` beats `b`: feasible beats infeasible, else a higher CFD objective by IMPROVEMENT."""
+    if b is None or a["feasible"] != b["feasible"]:
+        return b is None or a["feasible"]
+    return a["objective"] > b["objective"] + IMPROVEMENT * abs(b["objective"])
+
+
+def verify(problem: opt.Problem, folder: Path, budget: int = 6, executor=None, echo=print) -> dict:
+    """The CFD-verified optimum of `problem` (docs/calibrated.md); the CFD runs, the refits and
+    the samples go to `folder`; at most `budget` CFD runs."""
+    from ..cfd.reference import load
+    from ..models import calibrated as cal
+
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    stored = calibration.reference_samples(load())
+    runs = calibration.load_samples(folder / SAMPLES)
+    base = problem.base.get("calibrated", {}).get("base") or cal.fitted()["default_base"]
+    iterations, best = [], None
+    for k in range(1, budget + 1):
+        fit_file = folder / f"calibration_{k}.json"
+        fit_file.write_text(calibration.dumps(calibration.fit(stored + runs, [base], source="reference set + "
+                                                                  f"{len(runs)} verify runs")))
+        cal_tables = _with_model(problem.base, "calibrated", calibrated={"base": base, "fit": str(fit_file)})
+        found = opt.run(replace(problem, base=cal_tables), executor)
+        tables = case_data(problem.base, found["variables"])
+        predicted = run_case(case_from_dict(case_data(cal_tables, found["variables"]), "candidate")).as_json()
+        cfd = cfd_run(_with_model(tables, "cfd"), next(iter(problem.variables)), folder / f"cfd_{k}", executor)
+        runs.append(calibration.sample_of(f"verify{k}", cfd))
+        calibration.save_samples(runs, folder / SAMPLES)
+        res, guess = _res(cfd), _res(predicted)
+        objective = float(opt.objective(problem, res)[0])
+        feasible = opt.feasible(problem, res)
+        iterations.append({"iteration": k, "optimum": found["variables"], "predicted": _summary(predicted),
+                           "cfd": _summary(cfd), "objective_predicted": float(opt.objective(problem, guess)[0]),
+                           "objective_cfd": objective, "feasible_predicted": opt.feasible(problem, guess),
+                           "feasible": feasible, "calibration": str(fit_file)})
+        echo(f"iteration {k}: " + ", ".join(f"{p} {v:.4g}" for p, v in found["variables"].items())
+             + f"; predicted thrust {predicted['foils'][problem.foil]['mean_thrust_n'] * 1e3:.4g} mN, "
+             f"gain {predicted['thrust_gain']:.3f} +- {predicted.get('thrust_gain_std', float('nan')):.3f}; "
+             f"CFD thrust {cfd['foils'][problem.foil]['mean_thrust_n'] * 1e3:.4g} mN, gain {cfd['thrust_gain']:.3f}"
+             f"{'' if feasible else ' (outside a constraint)'}")
+        entry = {"optimum": found["variables"], "predicted": predicted, "cfd": cfd, "objective": objective,
+                 "feasible": feasible}
+        if _better(entry, best):
+            best = entry
+        elif k > 1:
+            break                                   # the CFD-verified best stopped improving
+    return {"optimum": best["optimum"], "predicted": best["predicted"], "cfd": best["cfd"],
+            "feasible": best["feasible"], "objective_cfd": best["objective"], "iterations": iterations,
+            "base": base, "cfd_runs": len(iterations), "budget": budget, "folder": str(folder)}
