@@ -114,6 +114,23 @@ def test_json_carries_the_uncertainties_and_the_histories_are_the_base_scaled(tm
         np.testing.assert_allclose(h.thrust, factor * hb.thrust, rtol=1e-12, atol=0)
 
 
+def test_the_shipped_fit_is_of_the_stored_cfd_set():
+    """data/calibration.json is fitted to every coarse-mesh row of data/cfd_reference.csv (each
+    target to all of them but any named in `left_out`), its default base the lowest C_T error:
+    when the set grows, `flapfoil calibrate` must be rerun."""
+    data = cal.fitted()
+    rows = [r for r in load() if r["mesh"] == "coarse"]
+    assert data["samples"] == [r["point"] for r in rows]
+    for name, fits in data["bases"].items():
+        for foil in FOILS:
+            for target in cal.TARGETS:
+                entry = fits[foil][target]
+                assert sorted(entry["points"] + entry["left_out"]) == sorted(data["samples"]), (name, foil, target)
+                assert len(entry["x_train"]) == len(entry["y_train"]) == len(entry["points"])
+    assert data["default_base"] == min(data["base_thrust_coefficient_rms_error"],
+                                       key=data["base_thrust_coefficient_rms_error"].get)
+
+
 def test_two_refits_write_the_same_file(tmp_path):
     """`flapfoil calibrate` is deterministic: fixed seeds and restarts, exact floats."""
     files = []
