@@ -66,6 +66,26 @@ def test_leave_one_out_never_sees_the_point_it_predicts(stored):
     assert all(a[j]["morphing"]["mean_thrust_n"] != b[j]["morphing"]["mean_thrust_n"] for j in range(5) if j != i)
 
 
+def test_mirrored_motion_gets_the_same_correction_and_mirrored_loads():
+    """+h/-h, +theta/-theta, -delta (docs/conventions.md): the features (amplitudes, Psi, peak
+    camber rate) are unchanged, so thrust and power are the same and the vertical force flips."""
+    from flapfoil import models
+    from flapfoil.runner import model_options, polars_for
+
+    case = case_for_model(case_from_dict({"simulation": {"steps_per_cycle": 64}}), "calibrated")
+    model, polars = models.resolve("calibrated"), polars_for(case)
+    setup = setup_of(case, model_options(case, "calibrated"))
+    m = motion_for(case, "morphing", derive(case))
+    flip = replace(m, **{k: -getattr(m, k) for k in ("h", "h_dot", "h_ddot", "theta", "theta_dot", "theta_ddot",
+                                                     "delta", "delta_dot")})
+    np.testing.assert_allclose(cal.features(setup, flip)[0], cal.features(setup, m)[0], rtol=1e-12)
+    a, b = model.simulate(setup, m, polars), model.simulate(setup, flip, polars)
+    scale = np.max(np.abs(a.vertical))
+    np.testing.assert_allclose(b.thrust, a.thrust, rtol=0, atol=1e-9 * scale)
+    np.testing.assert_allclose(b.vertical, -a.vertical, rtol=0, atol=1e-9 * scale)
+    np.testing.assert_allclose(b.power, a.power, rtol=0, atol=1e-9 * np.max(np.abs(a.power)))
+
+
 def test_uncertainty_grows_away_from_the_cfd_set():
     """Along St beyond the stored set's box, the ln-sigma of every correction rises (never falls)
     to the prior's sqrt(s^2 + sigma_n^2) std(y); inside, at a CFD point, it is well below it;
