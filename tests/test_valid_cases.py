@@ -4,7 +4,12 @@ are left out) either exits 0 with finite numbers or exits 2 with a one-line reas
 unreachable alpha_max, a transition time of half a period or more, pure pitch without a
 frequency, a schedule a model cannot follow); and the symmetric foil (NACA 0012, delta = 0,
 no bias) has zero mean vertical force, whatever Psi: the motion is odd under a half-period
-shift, h(t + T/2) = -h(t), theta(t + T/2) = -theta(t), so the vertical force is too.
+shift, h(t + T/2) = -h(t), theta(t + T/2) = -theta(t), so the vertical force is too. Not
+so for a free wake (panel, ldvm): it starts from rest and, fast and far enough, deflects to
+one side (a symmetry the flow itself breaks: deflected jets behind a plunging foil, Jones,
+Dohring & Platzer 1998, AIAA J. 36(7)); measured here, after two settling cycles, up to
++-6 % of the peak vertical force at 40 deg of pure pitch and k = pi, varying from cycle to
+cycle. Those models are held to it on the paper's motion instead.
 
 The CLI runs in process (flapfoil.cli.main). The suite's run is short (a few examples, some
 seconds); to search longer, run by hand
@@ -34,13 +39,13 @@ settings.register_profile("valid-cases-long", max_examples=400, deadline=None,
 PROFILE = "valid-cases-long" if os.environ.get("HYPOTHESIS_PROFILE") == "long" else "valid-cases"
 
 FAST = models.fast_models(two_dimensional=True)
-#: models whose start leaves a transient in the measured cycles, hence a mean vertical force on
-#: the symmetric foil, as a fraction of its peak, (with settling cycles, without): the wake starts
-#: from rest (measured up to 1.1 % after one or two settling cycles, 5.1 % without: panel and
-#: ldvm, 3 deg of pure pitch at k = pi on 8 steps); the stall states, warmed up by repeating the
-#: first cycle, settle slowly at 8 steps a cycle (7e-6 measured; 1e-13 from 16 steps on)
-TRANSIENT = {"panel": (0.03, 0.1), "ldvm": (0.03, 0.1), "dynamic-stall": (1e-4, 1e-4)}
-EXACT = 1e-9              # the periodic models: round-off
+#: free-wake models: no symmetry asserted on drawn motions (see above)
+FREE_WAKE = {"panel", "ldvm"}
+#: the symmetric foil's mean vertical force over its peak: round-off for the periodic models; the
+#: stall states, warmed up by repeating the first cycle, settle slowly at 8 steps a cycle (7e-6
+#: measured; 1e-13 from 16 steps on)
+TOLERANCE = {"dynamic-stall": 1e-4}
+EXACT = 1e-9
 #: derived values that are null where not applicable (St of pure pitch)
 MAY_BE_NULL = {"strouhal"}
 
@@ -113,11 +118,22 @@ def check_case(model: str, tables: dict, path) -> tuple[int, dict | None]:
     for name, v in _numbers(doc):
         assert isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v), (name, v)
     sym = doc["foils"]["symmetric"]
-    if tables["simulation"]["steps_per_cycle"] % 2 == 0:     # half a period is a whole number of steps
-        tol = TRANSIENT.get(model, (EXACT, EXACT))[tables["simulation"]["settle_cycles"] == 0]
+    if tables["simulation"]["steps_per_cycle"] % 2 == 0 and model not in FREE_WAKE:   # T/2: whole steps
         scale = 0.5 * 1000.0 * 0.1**2 * 0.1 * 0.1             # q c s of the paper's foil, N
+        tol = TOLERANCE.get(model, EXACT)
         assert abs(sym["mean_vertical_n"]) <= tol * sym["peak_vertical_n"] + 1e-12 * scale, sym
     return code, doc
+
+
+@pytest.mark.parametrize("model", sorted(FREE_WAKE & set(FAST)))
+def test_a_free_wake_keeps_the_symmetric_foils_mean_vertical_force_small_on_the_paper_motion(model, folder):
+    """The paper's motion (St 0.3, h0/c 0.75, theta0 10 deg), 64 steps, 2 + 2 cycles: the start-up
+    wake leaves 0.4 % (panel) and 0.6 % (ldvm) of the peak vertical force as its mean."""
+    tables = {"foil": {"pivot": 1 / 3}, "motion": {"phase_deg": 90.0},
+              "simulation": {"steps_per_cycle": 64, "cycles": 2, "settle_cycles": 2}}
+    code, doc = check_case(model, tables, folder / f"paper_{model}.toml")
+    sym = doc["foils"]["symmetric"]
+    assert code == 0 and abs(sym["mean_vertical_n"]) <= 0.02 * sym["peak_vertical_n"]
 
 
 @settings(settings.get_profile(PROFILE))
