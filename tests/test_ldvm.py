@@ -18,14 +18,15 @@ ATTACHED = dict(lesp_crit=1e3, viscous_drag=False)
 C, U, RHO = 0.1, 0.1, 1000.0
 
 
-def _steady(alpha, delta, chord_lengths=20.0, step=0.01):
-    """Loads of a foil started impulsively at pitch alpha with constant camber delta."""
+def _steady(alpha, delta, chord_lengths=20.0, step=0.02):
+    """Loads of a foil started impulsively at pitch alpha with constant camber delta (the starting
+    vortex lumped past 4 chords, circulation and centroid kept)."""
     n = int(chord_lengths / step) + 1
     t = np.arange(n) * step * C / U
     zero = np.zeros(n)
     kin = dict(t=t, h=zero, h_dot=zero, theta=np.full(n, alpha), theta_dot=zero, delta=np.full(n, delta),
                delta_dot=zero)
-    out, _ = ldvm.march_case(kin, FAMILY, ldvm.LdvmTable(**ATTACHED, far_wake_chords=1e3, drop_chords=1e4),
+    out, _ = ldvm.march_case(kin, FAMILY, ldvm.LdvmTable(**ATTACHED, far_wake_chords=4.0, drop_chords=1e4),
                              U, C, 1 / 3, RHO, 1e3)
     return U * t / C, out
 
@@ -106,16 +107,17 @@ def test_halving_the_step_changes_thrust_and_peak_little():
 
 def test_shedding_starts_where_the_attached_lesp_first_exceeds_the_critical_value():
     """Up to the first shedding step both runs are the same march, so the LEV appears exactly at
-    the first step where the attached run's |A_0| passes LESP_crit, and never below it."""
+    the first step where the attached run's |A_0| passes LESP_crit, and never below it (the march
+    from rest, no warm-up cycle)."""
     case = _case(steps=200, cycles=1, settle=0)
-    _, attached, _ = _run(case, **ATTACHED)
+    _, attached, _ = _run(case, **ATTACHED, warm_cycles=0)
     lesp = np.abs(attached.extra["lesp"])
     crit = 0.6 * float(np.max(lesp))
-    _, shed, _ = _run(case, lesp_crit=crit, viscous_drag=False)
+    _, shed, _ = _run(case, lesp_crit=crit, viscous_drag=False, warm_cycles=0)
     first = int(np.argmax(shed.extra["lev_circulation"] != 0))
     assert first == int(np.argmax(lesp > crit))
     assert np.all(np.abs(shed.extra["lesp"]) <= crit * (1 + 1e-9))
-    _, none, _ = _run(case, lesp_crit=1.001 * float(np.max(lesp)), viscous_drag=False)
+    _, none, _ = _run(case, lesp_crit=1.001 * float(np.max(lesp)), viscous_drag=False, warm_cycles=0)
     assert not np.any(none.extra["lev_circulation"] != 0)
 
 
@@ -147,3 +149,37 @@ def test_pressure_loads_match_the_impulse_of_the_vorticity_while_shedding():
     last = slice(300, None)
     rms = lambda x: float(np.sqrt(np.mean(x[last] ** 2)))  # noqa: E731
     assert rms(fy - impulse_fy) < 0.1 * rms(impulse_fy)
+
+
+def test_agrees_with_the_ludvm_peer_on_the_papers_motion():
+    """The peer's paper's symmetric motion at LESP_crit 0.2, dt* 0.015, inviscid, last of 3 cycles
+    (tests/data/ludvm_paper.csv, from benchmarks/ludvm_reference.py): C_T within 5 %, and
+    leading-edge shedding on the same phases (the shedding state agrees on 90 % of the cycle)."""
+    from pathlib import Path
+
+    path = Path(__file__).parent / "data" / "ludvm_paper.csv"
+    header = path.read_text().splitlines()[0]
+    peer_ct = float(header.rsplit("CT=", 1)[1])
+    phase_deg, shed, _ = np.loadtxt(path, delimiter=",", skiprows=2, unpack=True)
+    case = _case(steps=333, cycles=1, settle=2)
+    motion, history, metrics = _run(case, lesp_crit=0.2, viscous_drag=False)
+    assert float(metrics["thrust_coefficient"]) == pytest.approx(peer_ct, rel=0.05)
+    ours = history.extra["lev_circulation"][history.measured] != 0
+    ours_phase = np.degrees(motion.phase[history.measured]) % 360.0
+    nearest = np.abs(((ours_phase[:, None] - phase_deg[None, :]) + 180.0) % 360.0 - 180.0).argmin(axis=1)
+    assert np.mean(ours == (shed[nearest] > 0)) > 0.9
+
+
+def test_kinsey_dumas_case_one_extraction_efficiency():
+    """Kinsey & Dumas (2008) case I: NACA 0015 turbine at Re 1100 (f* 0.14, theta0 76.33 deg,
+    h0 = c, pivot c/3): efficiency within 10 % of their 33.7 % and of the project's CFD's 34.2 %
+    (docs/cfd.md). Laminar flat-plate friction (NeuralFoil stops at Re 3e3)."""
+    case = case_from_dict({"flow": {"speed": 1.0, "viscosity": 0.1 / 1100},
+                           "foil": {"chord": 0.1, "section": "NACA0015", "morph_section": "NACA0015", "pivot": 1 / 3},
+                           "motion": {"frequency_hz": 1.4, "heave_over_chord": 1.0, "pitch_amplitude_deg": 76.33,
+                                      "phase_deg": 90.0},
+                           "simulation": {"model": "ldvm", "cycles": 2, "settle_cycles": 2, "steps_per_cycle": 300},
+                           "ldvm": {"friction": "flat-plate"}})
+    eta = runner.run_case(case, foils=("symmetric",)).metrics["symmetric"]["extraction_efficiency"]
+    for reference in (0.337, 0.342):
+        assert eta == pytest.approx(reference, rel=0.10)

@@ -57,13 +57,16 @@ def _metrics(name, case, polars, foil="symmetric"):
 # The panel model starts from rest: its starting vortex stays in the free wake and breaks the
 # up/down symmetry by an amount that decays like 1/distance, i.e. like 1/cycles (measured:
 # 0.94 %, 0.48 %, 0.21 % of the peak after 1, 2, 4 settling cycles at 48 steps per cycle).
-STARTS_FROM_REST = {"panel", "ldvm"}
+STARTS_FROM_REST = {"panel"}
+#: models whose leading-edge vortex shedding makes successive cycles differ by about 1 % (no start-up
+#: transient to see decay: LDVM marches a warm-up cycle first); the start-up models' bound
+SHEDDING = {"ldvm"}
 
 
 @pytest.mark.parametrize("name", models.fast_models())
 def test_symmetric_foil_zero_mean_vertical_and_signs(name, case, polars):
     h, m = _metrics(name, case, polars)
-    bound = 2e-2 if name in STARTS_FROM_REST else 1e-3
+    bound = 2e-2 if name in STARTS_FROM_REST | SHEDDING else 1e-3
     assert abs(m["mean_vertical_n"]) < bound * m["peak_vertical_n"]
     # The paper's motion is a propulsor for every model: thrust and input power positive.
     assert float(m["mean_thrust_n"]) > 0 and float(m["mean_power_w"]) > 0

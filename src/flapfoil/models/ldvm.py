@@ -23,10 +23,9 @@ from ..history import History
 ADDED_MASS_IN_LOADS = True     # its pressure loads hold the added mass unsplit (flapfoil.span)
 NODES = 72                     # Gauss nodes of the bound sheet (in the angle t)
 FOURIER_TERMS = 40             # A_0 .. A_39
-#: LESP_crit without the option: no leading-edge shedding. The shedding branch (lesp_crit = 0.1-0.3)
-#: does not yet agree with the LUDVM peer (docs/ldvm.md: its LEVs stay at the leading edge and the
-#: mean input power of the paper's case turns negative), so it is opt-in until that is found.
-DEFAULT_LESP_CRIT = 1e3
+#: LESP_crit of the rule (docs/ldvm.md): fitted once to the CFD's symmetric NACA 0012 at the three
+#: alpha_max = 25 deg reference points, Re = 1e4 (0.15: rms 5.5 % in C_T there; 0.12: 9.9 %, 0.2: 16.7 %)
+LESP_CRIT_FIT = 0.15
 #: suction realised at Re 1e4: the CFD's small-amplitude heave at k = 1 and 2 (docs/cfd.md) gives
 #: 0.75 and 0.73 of this model's suction once the friction drag is taken off
 SUCTION_EFFICIENCY = 0.74
@@ -36,7 +35,7 @@ class LdvmTable(CaseTable):
     """LDVM options (docs/ldvm.md)."""
 
     lesp_crit: float | None = Field(None, gt=0, le=1e3, description="critical leading-edge suction parameter "
-                                    "(absent: 1e3, no LEV shedding: docs/ldvm.md)")
+                                    "(absent: the fitted rule, docs/ldvm.md; large: no LEV shedding)")
     viscous_drag: bool = Field(True, description="add skin-friction drag (friction) and realise only "
                                "suction_efficiency of the leading-edge suction; false: inviscid")
     suction_efficiency: float = Field(SUCTION_EFFICIENCY, ge=0, le=1, description="share of the leading-edge "
@@ -48,6 +47,8 @@ class LdvmTable(CaseTable):
                                    "pivot (chords) are lumped")
     lump_over_chord: float = Field(0.4, gt=0, le=10, description="largest r.m.s. size of a far-wake lump / c")
     drop_chords: float = Field(60.0, ge=2, le=1e5, description="lumps this far downstream leave the field")
+    warm_cycles: int = Field(1, ge=0, le=100, description="cycles of the (periodic) motion marched before its "
+                             "first sample, so that the start-up's leading-edge shedding has settled")
     max_step_chords: float = Field(0.025, gt=0, le=0.2, description="largest time step U dt / c; coarser "
                                    "case samples are subdivided")
 
@@ -87,8 +88,9 @@ def camber_at_nodes(family):
 
 
 def lesp_crit_of(options) -> float:
-    """The option, else DEFAULT_LESP_CRIT (the section/Re rule is not fitted yet: docs/ldvm.md)."""
-    return DEFAULT_LESP_CRIT if options.lesp_crit is None else options.lesp_crit
+    """The option, else LESP_CRIT_FIT (the rule of docs/ldvm.md: one value for the project's 12 %-thick
+    NACA sections, whose leading-edge radius sets LESP_crit (Ramesh et al. 2014), fitted at Re 1e4)."""
+    return LESP_CRIT_FIT if options.lesp_crit is None else options.lesp_crit
 
 
 def _hat(x, m):
@@ -102,10 +104,23 @@ def _hat(x, m):
     return smooth[::m]
 
 
-def march_case(kin, family, options, speed, chord, pivot, density, lesp):
-    """Per-sample loads (ldvm_kernel columns) of one case, kin: 1-D arrays of the motion."""
+def warmed(kin, samples):
+    """The motion with its first `samples` samples marched once before t = 0 (periodic motions:
+    the samples before t = 0 are those one period later)."""
+    if samples == 0:
+        return kin
+    dt = kin["t"][1] - kin["t"][0]
+    return {key: np.concatenate([v[:samples] - samples * dt if key == "t" else v[:samples], v])
+            for key, v in kin.items()}
+
+
+def march_case(kin, family, options, speed, chord, pivot, density, lesp, warm=0):
+    """Per-sample loads (ldvm_kernel columns) of one case, kin: 1-D arrays of the motion, after
+    `warm` samples of lead-in (`warmed`)."""
     from ..panel import timestep
     from . import ldvm_kernel as k
+
+    kin = warmed(kin, warm)
 
     m = timestep.substeps(float(kin["t"][1] - kin["t"][0]), speed, chord, options.max_step_chords)
     fine = timestep.refine(kin, m)
@@ -118,7 +133,7 @@ def march_case(kin, family, options, speed, chord, pivot, density, lesp):
             ycint, float(lesp), options.core_over_chord * chord, options.far_wake_chords,
             options.lump_over_chord, options.drop_chords, area, out, wake)
     loads = _hat(out[:, :k.A0], m)
-    return np.concatenate([loads, out[::m, k.A0:]], axis=1), wake[wake[:, 3] >= 0]
+    return np.concatenate([loads, out[::m, k.A0:]], axis=1)[warm:], wake[wake[:, 3] >= 0]
 
 
 def simulate(setup, motion, polars) -> History:
@@ -138,11 +153,12 @@ def simulate(setup, motion, polars) -> History:
     loads = np.zeros((speeds.size, n_t, k.COLUMNS))
     lesps = np.zeros(speeds.size)
     wakes = [None] * speeds.size
+    warm = min(options.warm_cycles * motion.steps_per_cycle, n_t)
     for i in range(speeds.size):
         one = _case_setup(setup, i)
         lesps[i] = lesp_crit_of(options)
         loads[i], wakes[i] = march_case({key: v[i] for key, v in flat.items()}, family, options, speeds[i], one.chord,
-                              one.pivot, one.density, lesps[i])
+                              one.pivot, one.density, lesps[i], warm)
     col = lambda j: loads[..., j].reshape(shape) * setup.span  # noqa: E731
     normal, suction, chordwise, moment = col(k.NORMAL), col(k.SUCTION), col(k.CHORDWISE), col(k.MOMENT)
     if options.viscous_drag:
