@@ -3,14 +3,14 @@ JFM 751, 2014) on large-angle unsteady thin-aerofoil theory (Ramesh et al., TCFD
 with the camber line of the section family at delta(t) (docs/ldvm.md). The march is compiled
 (models.ldvm_kernel). Loads on the foil (e_n = (sin theta, cos theta), e_t = (cos theta, -sin theta)):
     F = N e_n + (F_t - S) e_t,   T = -F_x,   F_v = F_y,   S = eta_s rho pi c U^2 A_0^2 (|A_0| <= LESP_crit)
-with the suction efficiency eta_s (1 inviscid; sized on the CFD's heave runs) and the viscous drag D_f = q c s Cd_f along the inflow, Cd_f the polar's Cd at alpha = 0 (or
-laminar flat plate 2 * 1.328 / sqrt(Re)); P_heave = -F_v h_dot, P_pitch = -M theta_dot,
+with the suction efficiency eta_s (1 inviscid; sized on the CFD's heave runs) and the viscous
+drag D_f = q c s Cd_f along the inflow, Cd_f the polar's Cd at alpha = 0 (or laminar flat plate
+2 * 1.328 / sqrt(Re)); P_heave = -F_v h_dot, P_pitch = -M theta_dot,
 P_camber = -int dp eta_dot.
 """
 
 from __future__ import annotations
 
-import sys
 from functools import lru_cache
 from typing import Literal
 
@@ -105,9 +105,13 @@ def _hat(x, m):
 
 
 def warmed(kin, samples):
-    """The motion with its first `samples` samples marched once before t = 0 (periodic motions:
-    the samples before t = 0 are those one period later)."""
-    if samples == 0:
+    """The motion with its first `samples` samples marched once before t = 0, where it is periodic
+    with that many samples (the samples before t = 0 are those one period later); else as it is."""
+    n = kin["t"].size
+    periodic = 0 < samples and 2 * samples <= n and all(
+        np.allclose(kin[key][:samples], kin[key][samples:2 * samples], rtol=1e-9, atol=1e-12)
+        for key in ("h", "h_dot", "theta", "theta_dot", "delta"))
+    if not periodic:
         return kin
     dt = kin["t"][1] - kin["t"][0]
     return {key: np.concatenate([v[:samples] - samples * dt if key == "t" else v[:samples], v])
@@ -120,7 +124,9 @@ def march_case(kin, family, options, speed, chord, pivot, density, lesp, warm=0)
     from ..panel import timestep
     from . import ldvm_kernel as k
 
+    n = kin["t"].size
     kin = warmed(kin, warm)
+    warm = kin["t"].size - n
 
     m = timestep.substeps(float(kin["t"][1] - kin["t"][0]), speed, chord, options.max_step_chords)
     fine = timestep.refine(kin, m)
