@@ -183,3 +183,16 @@ def test_kinsey_dumas_case_one_extraction_efficiency():
     eta = runner.run_case(case, foils=("symmetric",)).metrics["symmetric"]["extraction_efficiency"]
     for reference in (0.337, 0.342):
         assert eta == pytest.approx(reference, rel=0.10)
+
+
+def test_lifting_line_wraps_it_and_costs_thrust_at_aspect_ratio_one():
+    """span_effects = "lifting-line" (flapfoil.span, ADDED_MASS_IN_LOADS): the iteration converges
+    on the attached LDVM and the tips take thrust off at A = 1."""
+    table = {"ldvm": {"lesp_crit": 1000.0, "viscous_drag": False}}
+    sim = {"model": "ldvm", "steps_per_cycle": 96, "cycles": 1, "settle_cycles": 1}
+    two_d = runner.run_case(case_from_dict({"simulation": sim, **table}), foils=("symmetric",))
+    finite = runner.run_case(case_from_dict({"simulation": {**sim, "span_effects": "lifting-line"}, **table}),
+                             foils=("symmetric",))
+    h = finite.histories["symmetric"]
+    assert h.extra["span_residual"] < 2e-4
+    assert 0.3 < finite.metrics["symmetric"]["mean_thrust_n"] / two_d.metrics["symmetric"]["mean_thrust_n"] < 0.9
