@@ -44,7 +44,7 @@ def wake():
     ax.set_aspect("equal")
     ax.set_xlabel("x / c (foil frame)")
     ax.set_ylabel("y / c")
-    ax.set_title(f"LDVM wake after 2 cycles, paper's case, symmetric foil, LESP_crit {h.extra['lesp_crit']:g} "
+    ax.set_title(f"LDVM wake at the end of the run, paper's case, symmetric foil, LESP_crit {h.extra['lesp_crit']:g} "
                  "(red: counter-clockwise)", fontsize=9)
     ax.legend(fontsize=7, loc="lower right")
     fig.tight_layout()
