@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import re
+import resource
 import subprocess
 import time
 from pathlib import Path
@@ -47,11 +48,16 @@ def best(case, repeat, foils=runner.FOILS):
     return min(r[0] for r in runs), min(r[1] for r in runs), runs[0][2]
 
 
-def peer(folder: Path, cycles: int) -> tuple[float, float]:
+def peer(folder: Path, cycles: int) -> tuple[float, float, float]:
+    """The peer's own wall time of its march, the CPU time of the whole command (its start-up
+    included), and its C_T."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     out = subprocess.run([str(folder / "run.sh"), "--cycles", str(cycles)], capture_output=True, text=True,
                          check=True).stdout
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = after.ru_utime + after.ru_stime - before.ru_utime - before.ru_stime
     m = re.search(r"wall_s=([\d.]+) CT=([-\d.]+)", out)
-    return float(m.group(1)), float(m.group(2))
+    return float(m.group(1)), cpu, float(m.group(2))
 
 
 def main():
@@ -71,9 +77,9 @@ def main():
     if a.ludvm:
         steps = 333   # the peer's dt* = 0.015 on the period U T / c = 5
         w, c, ct = best(_case(steps, a.peer_cycles, 0), a.repeat, foils=("symmetric",))
-        pw, pct = peer(a.ludvm, a.peer_cycles)
-        print(f"peer LUDVM, {a.peer_cycles} cycle(s) at dt* 0.015: {pw:.2f} s (C_T {pct:.3f}); flapfoil "
-              f"{w:.3f} s wall, {c:.3f} s CPU (C_T {ct:.3f}): {pw / w:.0f}x faster (wall)")
+        pw, pc, pct = peer(a.ludvm, a.peer_cycles)
+        print(f"peer LUDVM, {a.peer_cycles} cycle(s) at dt* 0.015: {pw:.2f} s wall, {pc:.2f} s CPU (C_T {pct:.3f}); "
+              f"flapfoil {w:.3f} s wall, {c:.3f} s CPU (C_T {ct:.3f}): {pw / w:.0f}x (wall), {pc / c:.0f}x (CPU)")
 
 
 if __name__ == "__main__":
