@@ -38,6 +38,7 @@ def calibrate(reference: Optional[Path] = typer.Option(None, "--reference", help
               accuracy: bool = typer.Option(False, "--accuracy", help="also report leave-one-out and held-out errors"),
               json_out: bool = typer.Option(False, "--json", help="print the result as one JSON object")):
     """Fit the Gaussian-process correction of each base model to the CFD runs; write it as data."""
+    from ..cfd.reference import FILE
     from ..errors import InputError
     from ..models import calibrated, fast_models
     from ..validation import calibration
@@ -47,7 +48,8 @@ def calibrate(reference: Optional[Path] = typer.Option(None, "--reference", help
         if name not in allowed:
             raise InputError(f"--base: unknown model {name!r}; allowed: {', '.join(allowed)}")
     found = _samples(reference, samples, mesh)
-    data = calibration.fit(found, list(base) or None, source=str(reference or calibrated.FILE))
+    data = calibration.fit(found, list(base) or None, source=str(reference or FILE) + f", {mesh} mesh"
+                           + "".join(f" + {p.name}" for p in samples))
     target = out or Path(str(resources.files("flapfoil").joinpath(calibrated.FILE)))
     write_atomic(target, calibration.dumps(data))
     summary = {"file": str(target), "samples": data["samples"], "default_base": data["default_base"],
