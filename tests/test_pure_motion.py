@@ -19,6 +19,8 @@ U, C = 0.1, 0.1
 K_HIGH = 3.0                                   # k = pi f c / U
 PITCH = {"motion": {"heave_over_chord": 0.0, "frequency_hz": K_HIGH * U / (math.pi * C), "pitch_amplitude_deg": 5.0}}
 HEAVE = {"motion": {"pitch_amplitude_deg": 0.0}}
+#: models marched from rest (their start-up, and LDVM's leading-edge shedding, leave ~1 % of the peak)
+FROM_REST = ("panel", "ldvm")
 COARSE = {"simulation": {"steps_per_cycle": 48, "cycles": 1, "settle_cycles": 1}, "panel": {"panels": 40}}
 
 
@@ -75,11 +77,11 @@ def _symmetric_metrics(name, data):
 @pytest.mark.parametrize("name", models.fast_models())
 def test_every_model_pure_pitch(name):
     """Symmetric foil pitching 5 deg about c/3 at k = 3: zero mean vertical force (the panel
-    model starts from rest: 2 % of the peak), no energy extracted (mean power >= round-off;
+    model and LDVM start from rest: 2 % of the peak), no energy extracted (mean power >= round-off;
     quasi-steady: exactly 0 in theory, the moment is in phase with theta), and no model
     beats Garrick's inviscid thrust (1.60 mN; viscous drag only lowers it)."""
     h, m = _symmetric_metrics(name, PITCH)
-    bound = 2e-2 if name == "panel" else 1e-3
+    bound = 2e-2 if name in FROM_REST else 1e-3
     assert abs(m["mean_vertical_n"]) < bound * m["peak_vertical_n"]
     assert m["mean_power_heave_w"] == 0.0
     assert m["mean_power_w"] > -1e-9 * float(np.mean(np.abs(h.power)))
@@ -93,7 +95,7 @@ def test_every_model_pure_heave(name):
     """Symmetric foil heaving at the paper's amplitude and St without pitch: a propulsor
     (Knoller-Betz: thrust and input power positive), zero mean vertical force."""
     h, m = _symmetric_metrics(name, HEAVE)
-    bound = 2e-2 if name == "panel" else 1e-3
+    bound = 2e-2 if name in FROM_REST else 1e-3
     assert abs(m["mean_vertical_n"]) < bound * m["peak_vertical_n"]
     assert m["mean_thrust_n"] > 0 and m["mean_power_w"] > 0
     assert m["mean_power_pitch_w"] == 0.0
