@@ -169,3 +169,18 @@ def test_a_foil_that_does_not_move_has_drag_and_no_vertical_force(model, folder)
     for foil in doc["foils"].values():                    # round-off: the panel solve's 4e-15 N
         assert foil["mean_thrust_n"] < 0 and foil["mean_power_w"] == pytest.approx(0.0, abs=1e-15)
         assert foil["peak_vertical_n"] <= 1e-10 * abs(foil["mean_thrust_n"])
+
+
+@pytest.mark.parametrize("model", FAST)
+def test_camber_alone_on_a_still_foil_and_a_ramp_far_shorter_than_a_step(model, folder):
+    """Found by the long profile on the panel method: a ramp of 1e-38 s, a sample in its middle
+    (delta 0 at a rate of 1.7e38 /s), made the sub-steps' cubic Hermite overshoot to delta = 3e36
+    (a singular panel matrix: exit 1); and a still foil whose camber alone moves, extracting
+    power, had an extraction efficiency over a swept height of 0 (null in the JSON)."""
+    for tau in (1e-38, 0.05):
+        tables = {"foil": {"pivot": 0.0},
+                  "motion": {"frequency_hz": 1.0, "heave_over_chord": 0.0, "pitch_amplitude_deg": 0.0,
+                             "camber_schedule": "finite-rate", "camber_ramp": "linear",
+                             "camber_transition_time": tau},
+                  "simulation": {"steps_per_cycle": 8, "cycles": 1, "settle_cycles": 0}}
+        assert check_case(model, tables, folder / f"camber_alone_{model}.toml")[0] == 0

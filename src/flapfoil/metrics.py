@@ -72,11 +72,14 @@ def extraction(history: History, motion, density, chord, span, pivot) -> dict[st
     """Energy extraction (mean power < 0, the water drives the foil):
         eta_x = -P_bar / (1/2 rho U^3 d s),
     d the overall vertical extent swept by the leading and trailing edges over the measured
-    cycles, y_LE = h + x_p c sin(theta), y_TE = h - (1 - x_p) c sin(theta)."""
+    cycles, y_LE = h + x_p c sin(theta), y_TE = h - (1 - x_p) c sin(theta); NaN where d = 0 (only
+    the camber moves: no swept height to refer to)."""
     w = history.measured
     h, theta = np.asarray(motion.h)[..., w], np.asarray(motion.theta)[..., w]
     edges = np.stack([h + pivot * chord * np.sin(theta), h - (1 - pivot) * chord * np.sin(theta)])
     swept = np.max(edges, axis=(0, -1)) - np.min(edges, axis=(0, -1))
     U = np.asarray(history.speed)[..., 0] if np.ndim(history.speed) else history.speed
     power = np.mean(history.power[..., w], axis=-1)
-    return {"extraction_efficiency": -power / (0.5 * density * U**3 * swept * span), "swept_height_m": swept}
+    with np.errstate(divide="ignore", invalid="ignore"):
+        eta = np.where(swept > 0, -power / (0.5 * density * U**3 * swept * span), np.nan)
+    return {"extraction_efficiency": eta, "swept_height_m": swept}

@@ -182,6 +182,8 @@ def foil_metrics(case: Case, foil: str, history: History, derived: Derived) -> d
         out[f"{k}_std"] = abs(out[k]) * float(np.asarray(rel).squeeze())
     if out["mean_power_w"] < -1e-9 * float(np.mean(np.abs(history.power[..., history.measured]))):
         motion = motion_for(case, foil, derived)
-        out.update(metrics.as_floats(metrics.extraction(history, motion, case.flow.density, case.foil.chord,
-                                                        case.foil.span, case.foil.pivot)))
+        extraction = metrics.as_floats(metrics.extraction(history, motion, case.flow.density, case.foil.chord,
+                                                          case.foil.span, case.foil.pivot))
+        if extraction["swept_height_m"] > 0:   # a foil that sweeps no height (camber alone moves) has no eta_x
+            out.update(extraction)
     return out

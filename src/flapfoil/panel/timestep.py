@@ -10,7 +10,10 @@ Between two samples heave and pitch follow the cubic Hermite interpolant of the 
 rates (exact for cubics; for a harmonic motion the error is below (omega dt)^4 / 384 of the
 amplitude), and so do their rates (its derivative). The camber command follows the same
 interpolant where the schedule ramps (finite rate, delta_dot != 0 at either end) and is held
-otherwise, so an instant sign switch stays instant, between the same two samples.
+otherwise, so an instant sign switch stays instant, between the same two samples. Its end rates
+are limited as Fritsch & Carlson's (1980, SIAM J. Numer. Anal. 17(2)) so that it stays between
+the two samples' values: a ramp that ends, or lasts, within a sample interval would otherwise
+overshoot the camber range [-1, 1] (by 1e36 for a ramp of 1e-38 s: a degenerate section).
 """
 
 from __future__ import annotations
@@ -26,6 +29,20 @@ MAX_STEP_CHORDS = 0.05
 def substeps(dt: float, speed: float, chord: float, max_step: float = MAX_STEP_CHORDS) -> int:
     """Sub-steps per sample so that U dt / (c m) <= max_step."""
     return max(1, math.ceil(speed * dt / (chord * max_step) * (1.0 - 1e-12)))
+
+
+def _monotone(p0, p1, r0, r1, step):
+    """End rates of a cubic Hermite from p0 to p1 over `step` that stays between them (Fritsch &
+    Carlson): with alpha, beta = (r0, r1) step / (p1 - p0), none against the secant, none on a
+    flat interval, (alpha, beta) scaled onto the circle of radius 3 where beyond it; the rates
+    themselves where they already lie inside."""
+    d = p1 - p0
+    flat = d == 0
+    a, b = (np.where(flat, 0.0, r * step / np.where(flat, 1.0, d)) for r in (r0, r1))
+    radius = np.hypot(a, b)
+    inside = ~flat & (a >= 0) & (b >= 0) & (radius <= 3.0)
+    scale = np.minimum(1.0, 3.0 / np.where(radius > 0, radius, 1.0)) * d / step
+    return (np.where(inside, r0, np.maximum(a, 0.0) * scale), np.where(inside, r1, np.maximum(b, 0.0) * scale))
 
 
 def refine(kin: dict, m: int) -> dict:
@@ -48,6 +65,8 @@ def refine(kin: dict, m: int) -> dict:
     for name in ("h", "theta", "delta"):
         p, r = kin[name], kin[name + "_dot"]
         p0, p1, r0, r1 = p[:-1, None], p[1:, None], r[:-1, None], r[1:, None]
+        if name == "delta":
+            r0, r1 = _monotone(p0, p1, r0, r1, step)
         hermite[name] = h00 * p0 + h10 * step * r0 + h01 * p1 + h11 * step * r1
         hermite[name + "_dot"] = (d00 * p0 + d01 * p1) / step + d10 * r0 + d11 * r1
     for name in ("h", "h_dot", "theta", "theta_dot"):
