@@ -150,6 +150,10 @@ def test_cfd_sweep_on_dask_survives_a_killed_worker(serial, tmp_path):
     print(f"killed worker {seen['victim']} on {seen['case'].name} after {seen['written']}; its solver lived "
           f"{seen['solver_lived_s']:.2f} s more; resumed from t = {starts[1]:g} s; largest relative "
           f"difference from the serial run {worst:.2e}")
+    for case in sorted((cache / "cfd").glob("*/result.npz")):
+        with np.load(case) as a, np.load(serial.result()[1] / case.parent.name / case.name) as b:
+            same = all(np.array_equal(a[k], b[k]) for k in ("fx", "fy", "moment_z", "power_camber"))
+        print(f"{case.parent.name}: {'bitwise equal to' if same else 'differs from'} the serial run's forces")
 
 
 @pytest.mark.xdist_group("cfd-long")
