@@ -1,12 +1,12 @@
 """Speed of the LDVM march (models.ldvm): the paper's case, the cost against the number of cycles
 (far-wake lumping keeps it near-linear), and the ratio to the LUDVM peer on the same motion.
 
-    model time: both foils of the paper's case, 300 steps per cycle, 1 settling + 3 cycles,
+    model time: both foils of the paper's case, 300 steps per cycle, the warm-up cycle, 1 settling + 3 cycles,
         LESP_crit 0.2 (compiled kernels warm), wall and CPU time (best of --repeat);
-    cycles: the symmetric foil at 1, 2, 4, 8, 16 cycles, time per cycle;
+    cycles: the symmetric foil at 1, 2, 4, 8, 16 cycles (no warm-up cycle), time per cycle;
     peer (with --ludvm PEER_FOLDER, the folder with run.sh): the peer's own timer on its motion
         (rigid NACA 0012, dt* = 0.015, LESP_crit 0.2) for --peer-cycles cycles next to flapfoil's
-        march of the same motion, steps and cycles (inviscid, no settling cycle).
+        march of the same motion, steps and cycles (inviscid, no settling or warm-up cycle).
 
 Run: python benchmarks/bench_ldvm.py [--ludvm PEER_FOLDER] [--peer-cycles 1] [--repeat 3]
 """
@@ -26,10 +26,10 @@ from flapfoil.metrics import cycle_metrics
 from flapfoil.models import ldvm
 
 
-def _case(steps, cycles, settle):
+def _case(steps, cycles, settle, warm=1):
     return case_from_dict({"simulation": {"model": "ldvm", "steps_per_cycle": steps, "cycles": cycles,
                                           "settle_cycles": settle},
-                           "ldvm": {"lesp_crit": 0.2, "viscous_drag": False}})
+                           "ldvm": {"lesp_crit": 0.2, "viscous_drag": False, "warm_cycles": warm}})
 
 
 def march(case, foils=runner.FOILS):
@@ -68,15 +68,15 @@ def main():
     a = ap.parse_args()
     march(_case(64, 1, 0))   # compile (or load the cache)
     wall, cpu, ct = best(_case(300, 3, 1), a.repeat)
-    print(f"paper's case, both foils, 300 steps/cycle, 1 + 3 cycles, LESP_crit 0.2: "
+    print(f"paper's case, both foils, 300 steps/cycle, warm-up + 1 + 3 cycles, LESP_crit 0.2: "
           f"wall {wall:.3f} s, CPU {cpu:.3f} s (symmetric C_T {ct:.3f}, inviscid)")
     print("cycles  wall_s  cpu_s  cpu_s_per_cycle")
     for n in (1, 2, 4, 8, 16):
-        w, c, _ = best(_case(300, n, 0), 1, foils=("symmetric",))
+        w, c, _ = best(_case(300, n, 0, warm=0), 1, foils=("symmetric",))
         print(f"{n:6d}  {w:6.3f}  {c:5.3f}  {c / n:.3f}")
     if a.ludvm:
         steps = 333   # the peer's dt* = 0.015 on the period U T / c = 5
-        w, c, ct = best(_case(steps, a.peer_cycles, 0), a.repeat, foils=("symmetric",))
+        w, c, ct = best(_case(steps, a.peer_cycles, 0, warm=0), a.repeat, foils=("symmetric",))
         pw, pc, pct = peer(a.ludvm, a.peer_cycles)
         print(f"peer LUDVM, {a.peer_cycles} cycle(s) at dt* 0.015: {pw:.2f} s wall, {pc:.2f} s CPU (C_T {pct:.3f}); "
               f"flapfoil {w:.3f} s wall, {c:.3f} s CPU (C_T {ct:.3f}): {pw / w:.0f}x (wall), {pc / c:.0f}x (CPU)")

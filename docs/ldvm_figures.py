@@ -35,8 +35,9 @@ def wake():
     h = ldvm.simulate(setup_of(case, ldvm.LdvmTable(viscous_drag=False)), m, None)
     w, c = h.extra["wake"], case.foil.chord
     fig, ax = plt.subplots(figsize=(10, 4))
-    for kind, marker, label in ((0, ".", "TEV"), (1, "o", "LEV"), (2, "s", "far-wake lump")):
-        sel = w[:, 3] == kind
+    for kinds, marker, label in (((0,), ".", "TEV"), ((1,), "o", "LEV"), ((2, 3), "s", "far-wake lump")):
+        sel = np.isin(w[:, 3], kinds)
+        kind = kinds[0]
         ax.scatter(w[sel, 0] / c, w[sel, 1] / c, c=np.sign(w[sel, 2]), cmap="bwr", vmin=-1, vmax=1, s=6 if kind < 2 else 30,
                    marker=marker, label=label)
     th, hh, xp = m.theta[-1], m.h[-1] / c, case.foil.pivot

@@ -46,7 +46,7 @@ class LdvmTable(CaseTable):
     far_wake_chords: float = Field(2.0, ge=1, le=1e3, description="free vortices this far downstream of the "
                                    "pivot (chords) are lumped")
     lump_over_chord: float = Field(0.4, gt=0, le=10, description="largest r.m.s. size of a far-wake lump / c")
-    drop_chords: float = Field(60.0, ge=2, le=1e5, description="lumps this far downstream leave the field")
+    drop_chords: float = Field(20.0, ge=2, le=1e5, description="lumps this far downstream join one far lump per sign")
     warm_cycles: int = Field(1, ge=0, le=100, description="cycles of the (periodic) motion marched before its "
                              "first sample, so that the start-up's leading-edge shedding has settled")
     max_step_chords: float = Field(0.025, gt=0, le=0.2, description="largest time step U dt / c; coarser "

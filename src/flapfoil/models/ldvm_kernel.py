@@ -8,7 +8,8 @@ is carried at Gauss nodes t_j; free vortices (TEVs, LEVs, far-wake lumps) are Va
 cores, circulation counter-clockwise positive. Each step:
   1. the free vortices move one forward-Euler step with the velocity of the previous step;
      those past `far` chords downstream join a lump of their sign (circulation and its centroid
-     conserved), lumps past `drop` chords leave the field (their circulation stays in Kelvin's sum);
+     conserved), lumps past `drop` chords join one far lump per sign (likewise: nothing leaves
+     the field, so no load jumps when the wake thins out);
   2. a TEV is placed a third of the way from the trailing edge to the last one (ditto LEV);
   3. the normal wash W = eta' (U cos + h_dot sin + u_t) - U sin + h_dot cos - theta_dot (xi - x_p c)
      + eta_dot - w_n, linear in the new vortices' strengths, gives A_0..A_n by quadrature;
@@ -78,6 +79,23 @@ def _free_velocities(xs, ys, gs, r4, n, U, us, vs):
         vs[k] = vs[k] / TWO_PI
 
 
+@njit(cache=True)
+def _absorb(L, k, xs, ys, gs, r4, spread, core):
+    """Core k joins lump L (same sign): circulation, its centroid and second moment kept, the
+    lump's core sqrt(r_c^2 + spread)."""
+    G = gs[L] + gs[k]
+    if G == 0.0:   # both without circulation (a foil that sheds none): nothing moves
+        return
+    px = (gs[L] * xs[L] + gs[k] * xs[k]) / G
+    py = (gs[L] * ys[L] + gs[k] * ys[k]) / G
+    spread[L] = (gs[L] * (spread[L] + (xs[L] - px) ** 2 + (ys[L] - py) ** 2)
+                 + gs[k] * ((xs[k] - px) ** 2 + (ys[k] - py) ** 2)) / G
+    xs[L] = px
+    ys[L] = py
+    gs[L] = G
+    r4[L] = (core * core + spread[L]) ** 2
+
+
 @njit(cache=True, fastmath=True)
 def _unit(x, y, xv, yv, r4):
     dx = x - xv
@@ -94,7 +112,8 @@ def march(t, h, hd, th, thd, dl, dld, U, c, xp, rho, xi, gk, proj, yc, slope, yc
     positions / c; gk[k, j] = g_k(t_j) w_j; proj: A_k = sum_j proj[k, j] W_j / U; yc, slope,
     ycint = int_x^1 y_c: the delta = +1 camber line (section frame) at the nodes, yc_area =
     int_0^1 y_c dx. The free
-    vortices at the end go into wake (2 n_t + 8, 4): x, y, Gamma, kind (0 TEV, 1 LEV, 2 lump; -1 unused)."""
+    vortices at the end go into wake (2 n_t + 8, 4): x, y, Gamma, kind (0 TEV, 1 LEV, 2 lump, 3 far
+    lump; -1 unused)."""
     n_t = t.size
     nq = xi.size
     nf = gk.shape[0]
@@ -103,12 +122,13 @@ def march(t, h, hd, th, thd, dl, dld, U, c, xp, rho, xi, gk, proj, yc, slope, yc
     ys = np.empty(cap)
     gs = np.empty(cap)
     r4 = np.empty(cap)
-    kind = np.empty(cap, np.int64)          # 0 TEV, 1 LEV, 2 lump
+    kind = np.empty(cap, np.int64)          # 0 TEV, 1 LEV, 2 lump, 3 far lump (one per sign)
     spread = np.zeros(cap)                  # lumps: circulation-weighted second moment / Gamma
     us = np.zeros(cap)
     vs = np.zeros(cap)
     n = 0
     open_lump = np.array([-1, -1])
+    far_lump = np.array([-1, -1])
     shed = 0.0
     core4 = core ** 4
     bx = np.empty(nq)
@@ -138,14 +158,14 @@ def march(t, h, hd, th, thd, dl, dld, U, c, xp, rho, xi, gk, proj, yc, slope, yc
     for s in range(n_t):
         ct = math.cos(th[s])
         st = math.sin(th[s])
-        # 1. convect, lump, drop
+        # 1. convect and lump
         if s > 0:
             for k in range(n):
                 xs[k] += dt * us[k]
                 ys[k] += dt * vs[k]
             m = 0
             for k in range(n):
-                if kind[k] != 2 and xs[k] > far * c:
+                if kind[k] < 2 and xs[k] > far * c:
                     side = 0 if gs[k] > 0.0 else 1
                     L = open_lump[side]
                     if L < 0 or spread[L] > (lump_radius * c) ** 2:
@@ -155,26 +175,26 @@ def march(t, h, hd, th, thd, dl, dld, U, c, xp, rho, xi, gk, proj, yc, slope, yc
                         spread[k] = 0.0
                         open_lump[side] = m
                     else:
-                        G = gs[L] + gs[k]
-                        if G != 0.0:   # 0: both without circulation (a foil that sheds none): nothing moves
-                            px = (gs[L] * xs[L] + gs[k] * xs[k]) / G
-                            py = (gs[L] * ys[L] + gs[k] * ys[k]) / G
-                            spread[L] = (gs[L] * (spread[L] + (xs[L] - px) ** 2 + (ys[L] - py) ** 2)
-                                         + gs[k] * ((xs[k] - px) ** 2 + (ys[k] - py) ** 2)) / G
-                            xs[L] = px
-                            ys[L] = py
-                            gs[L] = G
-                            r4[L] = (core * core + spread[L]) ** 2
+                        _absorb(L, k, xs, ys, gs, r4, spread, core)
                         continue
                 elif kind[k] == 2 and xs[k] > drop * c:
                     for side in range(2):
                         if open_lump[side] == k:
                             open_lump[side] = -1
-                    continue
+                    side = 0 if gs[k] > 0.0 else 1
+                    F = far_lump[side]
+                    if F < 0:
+                        kind[k] = 3
+                        far_lump[side] = m
+                    else:
+                        _absorb(F, k, xs, ys, gs, r4, spread, core)
+                        continue
                 if m != k:
                     for side in range(2):
                         if open_lump[side] == k:
                             open_lump[side] = m
+                        if far_lump[side] == k:
+                            far_lump[side] = m
                     xs[m] = xs[k]
                     ys[m] = ys[k]
                     gs[m] = gs[k]
