@@ -66,7 +66,8 @@ def test_needs_polars_is_the_registry_s_decision():
     assert {name for name, needed in needs.items() if not needed} == {"cfd"}
     assert not models.needs_polars("theodorsen", case_from_dict({"theodorsen": {"viscous_drag": False}}).table("theodorsen"))
     assert not models.needs_polars("panel", case_from_dict({"panel": {"viscous_correction": False}}).table("panel"))
-    assert {h.split(" with ")[0] for h in models.polar_free()} == {"theodorsen", "panel", "cfd"}
+    assert not models.needs_polars("ldvm", case_from_dict({"ldvm": {"viscous_drag": False}}).table("ldvm"))
+    assert {h.split(" with ")[0] for h in models.polar_free()} == {"theodorsen", "panel", "ldvm", "cfd"}
 
 
 def test_polar_command_outside_range(capsys, monkeypatch):
