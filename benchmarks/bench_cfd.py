@@ -2,9 +2,10 @@
 of docs/cfd_runs.py's paper's-case runs: the verdict's cost is the medium line), and the MPI
 speed-up from 1 to 2 ranks measured now on the same stretch of the paper's case (medium mesh,
 morphing foil), and with --coarse-wall the wall time of the coarse paper's case from an empty
-cache (1 + 1 cycles, both foils; on 2 cores flapfoil runs them at once). Run the timed parts on an
-otherwise idle machine: ranks that share cores with other busy processes wait for a scheduler
-slice at every reduction.
+cache (1 + 1 cycles, both foils; on 2 cores flapfoil runs them at once) with each foil's steps and
+CPU time. Run the timed parts on an otherwise idle machine: ranks that share cores with other busy
+processes wait for a scheduler slice at every reduction, and a loaded machine's wall time says
+little (its CPU times still compare).
 
     python benchmarks/bench_cfd.py [--stretch 0.25] [--coarse-wall]
 """
@@ -32,13 +33,24 @@ from flapfoil.models import cfd  # noqa: E402
 from flapfoil.runner import FOILS, case_for_model, motion_for, run_case  # noqa: E402
 
 
-def _cpu_per_step(log: Path) -> float:
-    """CPU seconds per solver step over every sitting of a run (its pimpleFoam log, appended
+def _cpu(log: Path) -> tuple[float, int]:
+    """CPU seconds and solver steps over every sitting of a run (its pimpleFoam log, appended
     at each restart; each sitting's ExecutionTime starts again from zero). CPU, not wall: the
     machine is shared, and an interrupted sitting's own clock covers only part of the run."""
     times = [float(m) for m in re.findall(r"^ExecutionTime = ([0-9.eE+-]+) s", log.read_text(), re.M)]
-    total = sum(a for a, b in zip(times, times[1:] + [0.0]) if b < a)   # the last value of each sitting
-    return total / len(times)
+    return sum(a for a, b in zip(times, times[1:] + [0.0]) if b < a), len(times)   # each sitting's last
+
+
+def _cpu_per_step(log: Path) -> float:
+    total, steps = _cpu(log)
+    return total / steps
+
+
+def _folders(case) -> dict:
+    """The cache folder of each foil's run of a case."""
+    c = case_for_model(case, "cfd")
+    d, setup = derive(c), setup_of(c, c.table("cfd"))
+    return {foil: solve.cache_root() / jobs.key(cfd.jobs(setup, motion_for(c, foil, d))[0]) for foil in FOILS}
 
 
 def per_level():
@@ -50,12 +62,8 @@ def per_level():
         if not finished(case):
             print(f"{level:7s} (not run yet: python docs/cfd_runs.py run paper_{level})")
             continue
-        c = case_for_model(case, "cfd")
-        d, setup = derive(c), setup_of(c, c.table("cfd"))
-        cycles = c.simulation.cycles + c.simulation.settle_cycles
-        for foil in FOILS:
-            job = cfd.jobs(setup, motion_for(c, foil, d))[0]
-            folder = solve.cache_root() / jobs.key(job)
+        cycles = case.simulation.cycles + case.simulation.settle_cycles
+        for foil, folder in _folders(case).items():
             steps = results.Forces.load(folder / solve.RESULT).steps
             per_step = _cpu_per_step(folder / "log.pimpleFoam")
             print(f"{level:7s} {foil:9s} {json.loads((folder / solve.MESH_REPORT).read_text())['cells']:6d}  "
@@ -83,11 +91,14 @@ def coarse_wall():
     """`flapfoil run`'s path on the coarse paper's case (1 + 1 cycles) from an empty cache."""
     with tempfile.TemporaryDirectory() as tmp:
         os.environ["FLAPFOIL_CACHE_DIR"] = tmp
+        case = paper("coarse", cycles=1)
         start = time.perf_counter()
-        result = run_case(paper("coarse", cycles=1), "cfd")
+        result = run_case(case, "cfd")
         wall = time.perf_counter() - start
+        cost = {foil: _cpu(folder / "log.pimpleFoam") for foil, folder in _folders(case).items()}
     print(f"coarse paper's case, 1 + 1 cycles, both foils ({cfd.concurrent_runs(None)} runs at once): "
-          f"{wall / 60:.1f} min wall, thrust gain {result.thrust_gain:.4f}")
+          f"{wall / 60:.1f} min wall, thrust gain {result.thrust_gain:.4f}; " +
+          ", ".join(f"{foil} {steps} steps, {cpu / 60:.1f} CPU min" for foil, (cpu, steps) in cost.items()))
 
 
 if __name__ == "__main__":

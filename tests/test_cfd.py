@@ -240,6 +240,35 @@ def test_mpi_run_matches_the_serial_run(serial_run, tmp_path):
                                    atol=0.01 * np.max(np.abs(serial)))
 
 
+def test_the_frozen_motion_diffusivity_is_the_inverse_wall_distance_and_gives_the_same_loads(serial_run, tmp_path):
+    """The morphing case reads its mesh-motion diffusivity, 1/y, computed once on the mesh as made
+    (diffusivity.write_frozen): 2 / (first cell height) at the wall, above 1 / (far-field radius)
+    everywhere. OpenFOAM's inverseDistance, which recomputes the wall distance at every step, gives
+    the same loads over the first steps (camber ramp and impulsive start included)."""
+    job, folder, force = serial_run
+    text = (folder / "constant" / foamcase.DIFFUSIVITY).read_text()
+    body = text[text.index("(", text.index("internalField")) + 1:]
+    inverse_y = np.array(body[: body.index(")")].split(), dtype=float)
+    assert np.max(inverse_y) == pytest.approx(2.0 / (job.level.first_cell * job.chord), rel=0.05)
+    assert np.min(inverse_y) > 1.0 / (job.options.domain_chords * job.chord)
+    per_step = tmp_path / "per-step"
+    jobs.write(job, per_step)
+    motion = per_step / "constant" / "dynamicMeshDict"
+    frozen = f"file {foamcase.DIFFUSIVITY};"
+    assert frozen in motion.read_text()
+    motion.write_text(motion.read_text().replace(frozen, "inverseDistance 1(foil);"))
+    solve.march(per_step, 1, MPI_STRETCH, progress=False)
+    recomputed = results.table(per_step / "postProcessing" / "forces", "force.dat")
+    stop = MPI_STRETCH - 0.001
+    for col in (1, 2):
+        read_once, again = (_binned(f, col, 0.001, stop, 0.001) for f in (force, recomputed))
+        scale = np.max(np.abs(read_once))
+        # the impulse of a camber sample (the wall's velocity changes there) can move by a step into
+        # the next bin: each bin to the solver's step jitter (as for MPI and the restart), the mean to 1e-4
+        np.testing.assert_allclose(again, read_once, atol=0.01 * scale)
+        assert abs(np.mean(again) - np.mean(read_once)) < 1e-4 * scale
+
+
 def test_a_run_continues_from_its_last_written_time(serial_run):
     """The fixture's run stopped at SHORT; marching on restarts from its last written time
     (0.0625 s, every period / 8): the restart recomputes (0.0625, SHORT] as the first run did

@@ -5,15 +5,21 @@ so the hash of what they return is the cache key of the result.
 Physics: incompressible `pimpleFoam` (laminar or k-omega SST), the whole mesh moving rigidly
 with the foil's heave and pitch (`tabulated6DoFMotion`, relative to the pose the mesh was made
 at), and the camber morphing as a body-frame displacement of the foil patch diffused into the
-mesh (`solidBodyDisplacementLaplacian`, inverse-distance diffusivity so that the near-wall
-cells move with the wall). Far field: `freestream` conditions at the absolute velocity (U, 0).
+mesh (`solidBodyDisplacementLaplacian`, quadratic inverse-distance diffusivity so that the
+near-wall cells move with the wall, the distance taken once on the mesh as made: `DIFFUSIVITY`).
+Far field: `freestream` conditions at the absolute velocity (U, 0).
 """
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 
 HEADER = "FoamFile {{ version 2.0; format ascii; class {cls}; object {obj}; }}\n"
+#: constant/ field of the mesh-motion diffusivity: OpenFOAM's inverse wall distance (1/y) of the
+#: mesh as made, squared by the motion solver (diffusivity.write_frozen makes it).
+DIFFUSIVITY = "motionDiffusivity0"
 
 
 def _dict(cls: str, obj: str, body: str) -> str:
@@ -89,6 +95,19 @@ def for_ranks(fv_solution_text: str) -> str:
     return fv_solution_text.replace("solver GAMG;", "solver GAMG; processorAgglomerator masterCoarsest;")
 
 
+_GAUSS_SEIDEL_PRESSURE = re.compile(r'^(\s*(?:p|"pcorr\.\*") \{ solver GAMG; smoother) GaussSeidel;', re.M)
+
+
+def with_dic_smoother(fv_solution_text: str) -> str:
+    """fvSolution with the pressure's and pcorr's GAMG smoothed by DIC instead of Gauss-Seidel. On
+    the stretched wall-layer cells Gauss-Seidel needed 25 V-cycles per pressure solve and 52 per
+    pcorr, DIC 7 and 10 to the same tolerances (a morphing step a third cheaper; the loads the same
+    to 1e-4 of the peak in a step, 6e-7 in the mean). Results do not depend on the smoother beyond
+    the solver tolerances, so, like `for_ranks`, it is applied where the case is written, outside
+    the cache key (results cached before it stay valid)."""
+    return _GAUSS_SEIDEL_PRESSURE.sub(r"\1 DIC;", fv_solution_text)
+
+
 def decompose_dict(processes: int) -> str:
     """`simple` decomposition (scotch is a stub in Debian's build)."""
     return _dict("dictionary", "decomposeParDict", f"""
@@ -96,11 +115,15 @@ numberOfSubdomains {processes}; method simple; coeffs {{ n ({processes} 1 1); }}
 
 
 def dynamic_mesh_dict(morphing: bool, pivot0: tuple[float, float]) -> str:
+    """Rigid motion of the whole mesh (`solidBody`); a morphing foil adds the Laplacian of its
+    wall's displacement, with a diffusivity read once (`inverseDistance` would recompute the wall
+    distance over the whole mesh at every step, 7-10 % of a step's cost, for a distance that the
+    rigid motion does not change and the camber changes by a fraction of a wall cell)."""
     motion = (f'solidBodyMotionFunction tabulated6DoFMotion; tabulated6DoFMotionCoeffs '
               f'{{ CofG ({pivot0[0]:.10g} {pivot0[1]:.10g} 0); timeDataFileName "$FOAM_CASE/constant/motion.dat"; }}')
     if morphing:
         solver = ("motionSolver solidBodyDisplacementLaplacian;\nsolidBodyDisplacementLaplacianCoeffs "
-                  f"{{ {motion} diffusivity quadratic inverseDistance 1(foil); }}")
+                  f"{{ {motion} diffusivity quadratic file {DIFFUSIVITY}; }}")
     else:
         solver = f"motionSolver solidBody;\nsolidBodyCoeffs {{ {motion} }}"
     return _dict("dictionary", "dynamicMeshDict", f"""
@@ -170,3 +193,27 @@ def boundary_points(points: np.ndarray, thickness: float) -> str:
 
 def boundary_displacement(displacement: np.ndarray) -> str:
     return _vectors(np.column_stack([np.tile(displacement, (2, 1)), np.zeros(2 * len(displacement))]))
+
+
+def diffusivity_case(end_time: float) -> dict[str, str]:
+    """A one-step `moveDynamicMesh` case (beside the mesh) that writes the `inverseDistance`
+    diffusivity of the foil patch, 1/y at the faces (OpenFOAM's meshWave distance), unmoved."""
+    fixed = "{ type fixedValue; value uniform (0 0 0); }"
+    return {
+        "system/controlDict": _dict("dictionary", "controlDict", f"""
+application moveDynamicMesh; startFrom startTime; startTime 0; stopAt endTime; endTime {end_time:g};
+deltaT {end_time:g}; writeControl timeStep; writeInterval 1; writeFormat ascii; writePrecision 17;
+writeCompression off; timeFormat general; timePrecision 6; runTimeModifiable false;
+functions {{ diffusivity {{ type writeObjects; libs ("libutilityFunctionObjects.so"); objects (faceDiffusivity);
+  writeOption anyWrite; writeControl timeStep; writeInterval 1; }} }}"""),
+        "system/fvSchemes": fv_schemes(),
+        "system/fvSolution": _dict("dictionary", "fvSolution",
+                                   'solvers { "cellDisplacement.*" { solver PCG; preconditioner DIC; '
+                                   "tolerance 1e-7; relTol 0; } }"),
+        "constant/dynamicMeshDict": _dict("dictionary", "dynamicMeshDict", """
+dynamicFvMesh dynamicMotionSolverFvMesh; motionSolverLibs ("libfvMotionSolvers.so");
+motionSolver displacementLaplacian; displacementLaplacianCoeffs { diffusivity inverseDistance 1(foil); }"""),
+        "0/pointDisplacement": _dict("pointVectorField", "pointDisplacement", f"""
+dimensions [0 1 0 0 0 0 0]; internalField uniform (0 0 0);
+boundaryField {{ farfield {fixed} foil {fixed} frontAndBack {{ type empty; }} }}"""),
+    }

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import foamcase, mesh, results
+from . import diffusivity, foamcase, mesh, results
 from .geometry import Surface, to_body
 from .table import CfdTable
 
@@ -163,13 +163,16 @@ def write(job: Job, case: Path) -> dict:
     case = case.resolve()          # the utilities run in the case and are told its path
     case.mkdir(parents=True, exist_ok=True)
     for name, text in files(job).items():
-        if name == "system/fvSolution" and job.options.processes > 1:
-            text = foamcase.for_ranks(text)
+        if name == "system/fvSolution":
+            text = foamcase.with_dic_smoother(text)
+            text = foamcase.for_ranks(text) if job.options.processes > 1 else text
         path = case / name
         path.parent.mkdir(parents=True, exist_ok=True)
         path.write_text(text)
     mesh.polymesh(case, job.family, float(job.delta[0]), job.chord, job.pivot, job.level,
                   job.options.domain_chords, job.pose0)
+    if job.morphing:
+        diffusivity.write_frozen(case)
     _write_wall(job, case / results.WALL)
     report = mesh.check(case)
     (case / "Allrun").write_text(allrun(job.options.processes))
@@ -187,7 +190,7 @@ def _write_wall(job: Job, path: Path):
 
 def allrun(processes: int) -> str:
     """A script that runs the case anywhere OpenFOAM v1912+ is installed (e.g. a cluster)."""
-    parallel = f"""decomposePar -force > log.decomposePar 2>&1
+    parallel = f"""decomposePar -force -constant > log.decomposePar 2>&1
 # run from a subfolder: the mapped foil displacement is looked up relative to it (../constant)
 (cd system && mpirun --allow-run-as-root --oversubscribe -np {processes} pimpleFoam -parallel -case .. > ../log.pimpleFoam 2>&1)"""
     return f"""#!/usr/bin/env bash

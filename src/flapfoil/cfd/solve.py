@@ -166,7 +166,8 @@ def march(case: Path, processes: int, until: float, progress: bool | None = None
             (case / "system" / "decomposeParDict").write_text(foamcase.decompose_dict(processes))
             solution = case / "system" / "fvSolution"
             solution.write_text(foamcase.for_ranks(solution.read_text()))
-            openfoam.run(["decomposePar", "-force"], case, "decomposePar")
+            # -constant: constant/ fields too (the morphing foil's mesh-motion diffusivity)
+            openfoam.run(["decomposePar", "-force", "-constant"], case, "decomposePar")
     cmd = openfoam.mpi_prefix(processes) + ["pimpleFoam"] + (["-parallel"] if processes > 1 else [])
     # in parallel the mapped foil displacement is looked up relative to the working folder
     # (../constant/boundaryData): start the solver one level below the case
