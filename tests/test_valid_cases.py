@@ -11,12 +11,15 @@ Dohring & Platzer 1998, AIAA J. 36(7)); measured here, after two settling cycles
 +-6 % of the peak vertical force at 40 deg of pure pitch and k = pi, varying from cycle to
 cycle. Those models are held to it on the paper's motion instead.
 
-The CLI runs in process (flapfoil.cli.main). The suite's run is short (a few examples, some
-seconds); to search longer, run by hand
+The CLI runs in process (flapfoil.cli.main). The suite's run is short and the same every
+time (6 derandomized examples, some seconds); to search longer, with fresh examples, run by hand
 
     HYPOTHESIS_PROFILE=long python -m pytest tests/test_valid_cases.py -p no:cacheprovider
 
-(400 examples, about 15 minutes on one core).
+(400 examples, 10 to 20 minutes on a shared core). It found, and the tests below keep: the
+Theodorsen refusal of grid-aligned ramps, the LDVM's division by a lumped zero circulation,
+the panel's sub-step overshoot on a ramp shorter than a step, a NaN extraction efficiency, and
+(not fixed yet, xfail) an LDVM free wake that blows up on a coarse step.
 """
 
 from __future__ import annotations
@@ -32,7 +35,7 @@ from hypothesis import strategies as st
 from cli_helpers import run_main
 from flapfoil import models
 
-settings.register_profile("valid-cases", max_examples=6, deadline=None,
+settings.register_profile("valid-cases", max_examples=6, deadline=None, derandomize=True,
                           suppress_health_check=[HealthCheck.too_slow])
 settings.register_profile("valid-cases-long", max_examples=400, deadline=None,
                           suppress_health_check=[HealthCheck.too_slow])
@@ -184,3 +187,16 @@ def test_camber_alone_on_a_still_foil_and_a_ramp_far_shorter_than_a_step(model, 
                              "camber_transition_time": tau},
                   "simulation": {"steps_per_cycle": 8, "cycles": 1, "settle_cycles": 0}}
         assert check_case(model, tables, folder / f"camber_alone_{model}.toml")[0] == 0
+
+
+@pytest.mark.skipif("ldvm" not in FAST, reason="no ldvm model registered")
+@pytest.mark.xfail(strict=True, raises=AssertionError, reason="LDVM free wake blows up on a coarse step (not yet fixed)")
+def test_ldvm_free_wake_on_a_coarse_step(folder):
+    """Found by the long profile: 15 steps a cycle, k = 2.6, theta0 26 deg about 0.81 c, sign-alpha
+    camber: after ~200 sub-steps the wake's newest vortices sit 1e20 m away, the TEV and LEV
+    candidates coincide there, and the LEV system's determinant is 0 (exit 1, ZeroDivisionError)."""
+    tables = {"foil": {"pivot": 0.8126537122236379},
+              "motion": {"frequency_hz": 0.8350470553896442, "heave_over_chord": 0.75,
+                         "pitch_amplitude_deg": 26.470261780896422, "phase_deg": 90.0, "camber_schedule": "sign-alpha"},
+              "simulation": {"steps_per_cycle": 15, "cycles": 1, "settle_cycles": 2}}
+    check_case("ldvm", tables, folder / "ldvm_coarse.toml")
