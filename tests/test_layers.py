@@ -15,18 +15,16 @@ SRC = Path(__file__).parents[1] / "src"
 LAYERS = {
     "core": ["errors", "files", "parallel", "case", "kinematics", "kinematics_kernel", "sections", "sections_io",
              "history", "metrics", "run_dataset", "plots", "case_table",
-             "cfd.table", "design.tables", "rig.table", "vehicle.tables", "waves.table"],   # schema-only tables
+             "extensions", "cfd.table", "design.tables", "models.tables", "rig.table", "vehicle.tables",
+             "waves.table"],   # the case-table registry and its schema-only tables
     "physics": ["forces", "unsteady", "span"],
     "polars": ["polars", "thin_airfoil", "stall_constants"],
     "solvers": ["panel", "cfd"],
     "models": ["models", "runner"],
     "tools": ["validation", "api", "sweep", "design", "vehicle", "waves", "explore", "optimize", "rig",
-              "extensions", "cfd.reference"],   # the CFD reference set: points from a sweep spec, stored runs
+              "cfd.reference"],   # the CFD reference set: points from a sweep spec, stored runs
     "interfaces": ["cli", "__main__", "explore.app"],
 }
-#: the one sanctioned arrow up: a case validates the tables that models and tools own through
-#: their registry, imported when such a table is given
-REGISTRY = {("flapfoil.case", "flapfoil.extensions")}
 
 
 def modules(root: Path = SRC / "flapfoil") -> dict[str, tuple[Path, bool]]:
@@ -117,7 +115,7 @@ def layer_of(name: str) -> int:
 def upward(graph: dict[str, set[str]]) -> list[str]:
     names = list(LAYERS)
     return [f"{a} ({names[layer_of(a)]}) -> {b} ({names[layer_of(b)]})" for a in sorted(graph) for b in sorted(graph[a])
-            if a != "flapfoil" and layer_of(b) > layer_of(a) and (a, b) not in REGISTRY]
+            if a != "flapfoil" and layer_of(b) > layer_of(a)]
 
 
 GRAPH = import_graph(modules())

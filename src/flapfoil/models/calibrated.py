@@ -22,9 +22,8 @@ from importlib import resources
 from pathlib import Path
 
 import numpy as np
-from pydantic import Field, field_validator
 
-from ..case_table import CaseTable
+from .tables import CalibratedTable
 
 #: A deforming-mesh CFD referee cannot switch camber instantly: the calibration is of finite-rate runs.
 FINITE_CAMBER_RATE = True
@@ -43,29 +42,6 @@ STD_OF = {"mean_thrust_n": ("mean_thrust_n",), "thrust_coefficient": ("mean_thru
           "mean_power_camber_w": ("mean_power_w",), "peak_vertical_n": ("peak_vertical_n",),
           "mean_vertical_n": ("peak_vertical_n",), "efficiency": ("mean_thrust_n", "mean_power_w")}
 _WARNED: set = set()
-
-
-def _base_names() -> list[str]:
-    from . import fast_models
-
-    return fast_models(two_dimensional=True)
-
-
-class CalibratedTable(CaseTable):
-    """Options of the CFD-calibrated model (docs/calibrated.md)."""
-
-    base: str | None = Field(None, description="fast 2D model corrected (absent: the fit's default, the one "
-                             "with the lowest C_T rms error against the CFD set)")
-    fit: str | None = Field(None, description="fitted calibration file (`flapfoil calibrate --out`); absent: "
-                            "the one shipped with flapfoil")
-
-    @field_validator("base")
-    @classmethod
-    def _known(cls, v):
-        allowed = _base_names()
-        if v is not None and v not in allowed:
-            raise ValueError(f"unknown base model {v!r}; allowed: {', '.join(allowed)}")
-        return v
 
 
 def needs_polars(options) -> bool:
@@ -91,11 +67,16 @@ def fitted(options=None) -> dict:
 
 
 def base_name(options=None) -> str:
-    """The base model: the option, else the fit's default (lowest C_T rms error against the CFD)."""
+    """The base model: the option (a fast 2D model of the registry, checked here since the table is a
+    schema only), else the fit's default (lowest C_T rms error against the CFD)."""
     from ..errors import InputError
+    from . import fast_models
 
+    given = (options or CalibratedTable()).base
+    if given is not None and given not in (allowed := fast_models(two_dimensional=True)):
+        raise InputError(f"calibrated.base: unknown base model {given!r}; allowed: {', '.join(allowed)}")
     data = fitted(options)
-    name = (options or CalibratedTable()).base or data["default_base"]
+    name = given or data["default_base"]
     if name not in data["bases"]:
         raise InputError(f"calibrated.base: {name!r} has no fit in the calibration; allowed: {', '.join(data['bases'])}")
     return name

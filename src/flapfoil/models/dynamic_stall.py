@@ -31,47 +31,11 @@ the first cycle.
 
 from __future__ import annotations
 
-from typing import Literal
-
 import numpy as np
-from pydantic import Field
 
-from ..case_table import CaseTable
 from ..forces import actuator_power, pivot_moment_coefficient, project, projection_angle
 from ..history import History
-
-
-class DynamicStallTable(CaseTable):
-    """Leishman-Beddoes dynamic stall: time constants (half chords) and overrides."""
-
-    a1: float = Field(0.165, gt=0, lt=1, description="Wagner coefficient A1 (Jones 1940)")
-    a2: float = Field(0.335, gt=0, lt=1, description="Wagner coefficient A2 (Jones 1940)")
-    b1: float = Field(0.0455, gt=0, le=10, description="Wagner exponent b1, per half chord (Jones 1940)")
-    b2: float = Field(0.3, gt=0, le=10, description="Wagner exponent b2, per half chord (Jones 1940)")
-    t_p: float = Field(1.7, gt=0, le=100, description="pressure lag T_p, half chords (L&B 1989)")
-    t_f: float = Field(3.0, gt=0, le=100, description="separation-point lag T_f, half chords (L&B 1989)")
-    t_v: float = Field(6.0, gt=0, le=100, description="vortex-lift decay T_v, half chords (L&B 1989)")
-    t_vl: float = Field(7.0, gt=0, le=100, description="vortex convection time to the TE T_vl, half chords (L&B 1989)")
-    eta: float = Field(0.95, ge=0, le=1, description="leading-edge suction recovery (L&B 1989)")
-    d_f: float = Field(8.0, ge=0, le=100, description="suction collapse exponent D_f while the leading edge is "
-                       "separated (L&B 1989)")
-    strouhal: float = Field(0.19, gt=0, le=2, description="vortex shedding Strouhal number of the secondary "
-                            "vortices (L&B 1989)")
-    x_cp_vortex: float = Field(0.2, ge=0, le=0.75, description="vortex centre-of-pressure travel aft of c/4, chords")
-    vortex: bool = Field(True, description="leading-edge vortex module on")
-    cn1_override: float | None = Field(None, gt=0, le=5, description="critical C_N, positive stall of delta >= 0 "
-                                       "(mirrored for delta <= 0; both sides of delta = 0)")
-    cn2_override: float | None = Field(None, lt=0, ge=-5, description="critical C_N, negative stall of delta > 0 "
-                                       "(mirrored for delta < 0)")
-    onset: Literal["pressure", "lagged-angle"] = Field(
-        "pressure", description="leading-edge separation criterion: the lagged normal force C_N' > Cn1 (L&B 1989) "
-        "or the lagged angle past a rate-dependent critical angle (Sheng, Galbraith & Coton 2008, low Mach)")
-    t_alpha: float = Field(6.3, gt=0, le=100, description="angle lag T_alpha of the lagged-angle onset, half chords "
-                           "(Sheng et al. 2008, as in turbinesFoam)")
-    r0: float = Field(0.01, gt=0, le=1, description="reduced pitch rate above which the lagged-angle onset's critical "
-                      "angle is a_ss + onset_delay_deg (Sheng et al. 2008, as in turbinesFoam)")
-    onset_delay_deg: float = Field(3.6, ge=0, le=20, description="alpha_ds0 - a_ss of the lagged-angle onset, deg "
-                                   "(Sheng et al. 2008, as in turbinesFoam)")
+from .tables import DynamicStallTable
 
 
 SCALARS = ("alpha0", "cn_alpha", "alpha1_pos", "s1_pos", "s2_pos", "alpha1_neg", "s1_neg", "s2_neg",

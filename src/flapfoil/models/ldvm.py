@@ -12,13 +12,11 @@ P_camber = -int dp eta_dot.
 from __future__ import annotations
 
 from functools import lru_cache
-from typing import Literal
 
 import numpy as np
-from pydantic import Field
 
-from ..case_table import CaseTable
 from ..history import History
+from .tables import LdvmTable
 
 ADDED_MASS_IN_LOADS = True     # its pressure loads hold the added mass unsplit (flapfoil.span)
 NODES = 72                     # Gauss nodes of the bound sheet (in the angle t)
@@ -26,31 +24,6 @@ FOURIER_TERMS = 40             # A_0 .. A_39
 #: LESP_crit of the rule (docs/ldvm.md): fitted once to the CFD's symmetric NACA 0012 at the three
 #: alpha_max = 25 deg reference points, Re = 1e4 (0.15: rms 5.5 % in C_T there; 0.12: 9.9 %, 0.2: 16.7 %)
 LESP_CRIT_FIT = 0.15
-#: suction realised at Re 1e4: the CFD's small-amplitude heave at k = 1 and 2 (docs/cfd.md) gives
-#: 0.75 and 0.73 of this model's suction once the friction drag is taken off
-SUCTION_EFFICIENCY = 0.74
-
-
-class LdvmTable(CaseTable):
-    """LDVM options (docs/ldvm.md)."""
-
-    lesp_crit: float | None = Field(None, gt=0, le=1e3, description="critical leading-edge suction parameter "
-                                    "(absent: the fitted rule, docs/ldvm.md; large: no LEV shedding)")
-    viscous_drag: bool = Field(True, description="add skin-friction drag (friction) and realise only "
-                               "suction_efficiency of the leading-edge suction; false: inviscid")
-    suction_efficiency: float = Field(SUCTION_EFFICIENCY, ge=0, le=1, description="share of the leading-edge "
-                                      "suction a viscous flow realises (with viscous_drag)")
-    friction: Literal["polar", "flat-plate"] = Field(
-        "polar", description="skin friction: the polar's Cd at alpha = 0, or laminar flat plate 2 * 1.328 / sqrt(Re)")
-    core_over_chord: float = Field(0.02, gt=0, le=0.5, description="Vatistas vortex core radius / c")
-    far_wake_chords: float = Field(2.0, ge=1, le=1e3, description="free vortices this far downstream of the "
-                                   "pivot (chords) are lumped")
-    lump_over_chord: float = Field(0.4, gt=0, le=10, description="largest r.m.s. size of a far-wake lump / c")
-    drop_chords: float = Field(20.0, ge=2, le=1e5, description="lumps this far downstream join one far lump per sign")
-    warm_cycles: int = Field(1, ge=0, le=100, description="cycles of the (periodic) motion marched before its "
-                             "first sample, so that the start-up's leading-edge shedding has settled")
-    max_step_chords: float = Field(0.025, gt=0, le=0.2, description="largest time step U dt / c; coarser "
-                                   "case samples are subdivided")
 
 
 POLAR_FREE = '[ldvm] friction = "flat-plate" or viscous_drag = false'

@@ -11,41 +11,16 @@ from __future__ import annotations
 
 import sys
 from dataclasses import replace
-from typing import Literal
 
 import numpy as np
-from pydantic import Field, field_validator
 
-from ..case_table import CaseTable
 from ..errors import InputError
 from ..thin_airfoil import family_of
+from .tables import PanelTable
 
 ADDED_MASS_IN_LOADS = True   # its pressure loads hold the added mass unsplit (flapfoil.span)
 #: Runs with more time steps than this show a progress bar when stderr is a terminal.
 PROGRESS_STEPS = 400
-
-
-class PanelTable(CaseTable):
-    """Panel method options (docs/panel.md)."""
-
-    panels: int = Field(100, ge=20, le=2000, description="panels on the surface (even)")
-    wake: Literal["free", "prescribed"] = Field("free", description="free: vortex blobs move with the local flow; prescribed: with U")
-    viscous_correction: bool = Field(True, description="add skin-friction drag (friction)")
-    friction: Literal["polar", "flat-plate"] = Field(
-        "polar", description="skin friction: the polar's Cd at alpha = 0, or laminar flat plate 2 * 1.328 / sqrt(Re)")
-    depth_over_chord: float | None = Field(None, gt=0, le=1e4, description="mean depth below the free surface / c (absent: deep water)")
-    core_over_chord: float = Field(0.05, gt=0, le=1, description="vortex-blob core radius / c")
-    merge_far_wake: bool = Field(True, description="amalgamate far-wake vortices (error bound in docs/panel.md); "
-                                 "false keeps every shed node (cost ~ steps^2)")
-    max_step_chords: float = Field(0.05, gt=0, le=1, description="largest time step U dt / c of the march; "
-                                   "coarser case samples are subdivided")
-
-    @field_validator("panels")
-    @classmethod
-    def _even(cls, v):
-        if v % 2:
-            raise ValueError("must be even; allowed 20..2000")
-        return v
 
 
 POLAR_FREE = '[panel] friction = "flat-plate" or viscous_correction = false'

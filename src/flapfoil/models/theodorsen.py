@@ -25,27 +25,15 @@ polar's Cd at the section's zero-lift angle, along the free stream.
 
 from __future__ import annotations
 
-from typing import Literal
-
 import numpy as np
-from pydantic import Field
 
-from ..case_table import CaseTable
 from ..forces import actuator_power
 from ..history import History
 from ..thin_airfoil import camber_integrals, family_of
 from ..unsteady import non_circulatory, theodorsen_function
+from .tables import TheodorsenTable
 
 JONES = ((0.165, 0.0455), (0.335, 0.3))   # (A_i, b_i) of Wagner's function, R.T. Jones (1940)
-
-
-class TheodorsenTable(CaseTable):
-    """Theodorsen / Garrick linear unsteady model options."""
-
-    viscous_drag: bool = Field(True, description="add the polar's Cd at zero lift (along U); false: inviscid theory")
-    start: Literal["periodic", "rest"] = Field(
-        "periodic", description="periodic: exact C(k) per harmonic (periodic steady state); rest: a foil started "
-                                "from rest (Wagner, Jones' fit)")
 
 
 POLAR_FREE = "[theodorsen] viscous_drag = false"

@@ -20,30 +20,18 @@ from __future__ import annotations
 import math
 import os
 import sys
-from typing import Literal
 
 import numpy as np
-from pydantic import Field
 
-from ..case_table import CaseTable
 from ..errors import InputError
 from ..forces import actuator_power, lift_drag
 from ..history import History
 from ..thin_airfoil import family_of
+from .tables import UvlmTable
 
 THREE_DIMENSIONAL = True   # span_effects never applies (flapfoil.span)
 #: relative error allowed between the motion's samples and the sine PteraSoftware rebuilds
 SINE_TOLERANCE = 1e-9
-
-
-class UvlmTable(CaseTable):
-    """PteraSoftware unsteady vortex-lattice options (docs/finite_span.md)."""
-
-    steps_per_cycle: int = Field(40, ge=8, le=400, description="UVLM time steps per cycle")
-    chordwise_panels: int = Field(8, ge=2, le=40, description="panels along the chord")
-    spanwise_panels: int | None = Field(
-        None, ge=2, le=200, description="panels along the span (default: max(8, 4 AR), over 2 s with a wall root)")
-    wake: Literal["prescribed", "free"] = Field("prescribed", description="prescribed: convected with U; free: self-induced")
 
 
 def _ptera():
