@@ -22,7 +22,7 @@ from flapfoil.cfd import reference  # noqa: E402
 from flapfoil.validation import cfd  # noqa: E402
 from flapfoil.runner import run_case  # noqa: E402
 
-FAST = ("quasi-steady", "theodorsen", "dynamic-stall", "panel")
+FAST = ("quasi-steady", "theodorsen", "dynamic-stall", "panel", "ldvm")
 
 
 def _cycle(h):
@@ -110,7 +110,7 @@ def _limit(ax, rich: dict, scale: float):
 
 def reference_scatter(rows, entries):
     fig, axes = plt.subplots(1, 2, figsize=(10, 4.5))
-    for name, marker in zip(FAST, "osD^"):
+    for name, marker in zip(FAST, "osD^v"):
         es = [e for e in entries if e["model"] == name]
         for foil, fill in (("symmetric", "none"), ("morphing", None)):
             x = [e[f"cfd_{foil}_thrust_coefficient"] for e in es]
