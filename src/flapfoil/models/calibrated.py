@@ -14,7 +14,6 @@ pitch moment by exp(mu_P); lift and drag follow from the scaled thrust and verti
 from __future__ import annotations
 
 import json
-import math
 import sys
 from dataclasses import replace
 from functools import lru_cache
