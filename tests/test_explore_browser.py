@@ -69,7 +69,10 @@ def explorer(sweep_result):
     yield f"http://127.0.0.1:{port}"
     proc.terminate()
     output = proc.communicate(timeout=20)[0]
-    assert "Traceback" not in output, output
+    # a page still connected while the server stops: tornado logs the write to its closed socket
+    # (seen once in a full suite run); any other traceback is the explorer's
+    closed = r"Task exception was never retrieved\n.*?\ntornado\.websocket\.WebSocketClosedError\n"
+    assert "Traceback" not in re.sub(closed, "", output, flags=re.S), output
 
 
 @pytest.fixture(scope="module")
