@@ -163,6 +163,17 @@ class Motion:
         return self.gamma - self.theta
 
 
+#: the motion a marching model steps through, per case
+MARCH_FIELDS = ("t", "h", "h_dot", "theta", "theta_dot", "delta", "delta_dot")
+
+
+def case_rows(motion: Motion) -> tuple[dict, np.ndarray]:
+    """The marching fields of `motion` as (n_cases, n_t) rows, and each case's speed (n_cases,)."""
+    shape = np.shape(motion.t)
+    flat = {key: np.reshape(getattr(motion, key), (-1, shape[-1])) for key in MARCH_FIELDS}
+    return flat, np.broadcast_to(motion.speed, shape[:-1] + (1,)).reshape(-1)
+
+
 def _column(x):
     """Scalar or (n,) array -> array broadcastable against (..., n_t)."""
     return np.asarray(x, dtype=float)[..., None]

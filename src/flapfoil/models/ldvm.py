@@ -16,6 +16,7 @@ from functools import lru_cache
 import numpy as np
 
 from ..history import History
+from ..kinematics import case_rows
 from .tables import LdvmTable
 
 ADDED_MASS_IN_LOADS = True     # its pressure loads hold the added mass unsplit (flapfoil.span)
@@ -126,9 +127,7 @@ def simulate(setup, motion, polars) -> History:
     family = family_of(setup, polars)
     shape = np.shape(motion.t)
     n_t = shape[-1]
-    names = ("t", "h", "h_dot", "theta", "theta_dot", "delta", "delta_dot")
-    flat = {key: np.reshape(getattr(motion, key), (-1, n_t)) for key in names}
-    speeds = np.broadcast_to(motion.speed, shape[:-1] + (1,)).reshape(-1)
+    flat, speeds = case_rows(motion)
     loads = np.zeros((speeds.size, n_t, k.COLUMNS))
     lesps = np.zeros(speeds.size)
     wakes = [None] * speeds.size

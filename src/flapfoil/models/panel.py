@@ -15,6 +15,7 @@ from dataclasses import replace
 import numpy as np
 
 from ..errors import InputError
+from ..kinematics import case_rows
 from ..thin_airfoil import family_of
 from .tables import PanelTable
 
@@ -74,9 +75,7 @@ def simulate(setup, motion, polars, progress=None):
     family = family_of(setup, polars)
     shape = np.shape(motion.t)
     n_t = shape[-1]
-    names = ("t", "h", "h_dot", "theta", "theta_dot", "delta", "delta_dot")
-    flat = {k: np.reshape(getattr(motion, k), (-1, n_t)) for k in names}
-    speeds = np.broadcast_to(motion.speed, shape[:-1] + (1,)).reshape(-1)
+    flat, speeds = case_rows(motion)
     n_cases = speeds.size
     if progress is None:
         progress = sys.stderr.isatty() and n_t * n_cases > PROGRESS_STEPS
