@@ -19,7 +19,7 @@ time (6 derandomized examples, some seconds); to search longer, with fresh examp
 (400 examples, 10 to 20 minutes on a shared core). It found, and the tests below keep: the
 Theodorsen refusal of grid-aligned ramps, the LDVM's division by a lumped zero circulation,
 the panel's sub-step overshoot on a ramp shorter than a step, a NaN extraction efficiency, and
-(not fixed yet, xfail) an LDVM free wake that blows up on a coarse step.
+an LDVM free wake that blew up on a coarse step of a fast motion.
 """
 
 from __future__ import annotations
@@ -190,13 +190,15 @@ def test_camber_alone_on_a_still_foil_and_a_ramp_far_shorter_than_a_step(model, 
 
 
 @pytest.mark.skipif("ldvm" not in FAST, reason="no ldvm model registered")
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason="LDVM free wake blows up on a coarse step (not yet fixed)")
-def test_ldvm_free_wake_on_a_coarse_step(folder):
+def test_ldvm_free_wake_on_a_coarse_step_of_a_fast_motion(folder):
     """Found by the long profile: 15 steps a cycle, k = 2.6, theta0 26 deg about 0.81 c, sign-alpha
-    camber: after ~200 sub-steps the wake's newest vortices sit 1e20 m away, the TEV and LEV
-    candidates coincide there, and the LEV system's determinant is 0 (exit 1, ZeroDivisionError)."""
+    camber. The edges move at 4.4 U; bounded by U dt / c alone, each new vortex landed 0.09 c off
+    its edge, the TEV and LEV strengths grew to 1e23 within a cycle and the LEV system's
+    determinant reached 0 (exit 1, ZeroDivisionError). With the edges' travel bounded too
+    (max_edge_step_chords: 7 sub-steps a sample) it runs, with finite numbers (check_case). Its
+    thrust is not converged in the step (docs/ldvm.md: a motion this fast sheds chaotically)."""
     tables = {"foil": {"pivot": 0.8126537122236379},
               "motion": {"frequency_hz": 0.8350470553896442, "heave_over_chord": 0.75,
                          "pitch_amplitude_deg": 26.470261780896422, "phase_deg": 90.0, "camber_schedule": "sign-alpha"},
               "simulation": {"steps_per_cycle": 15, "cycles": 1, "settle_cycles": 2}}
-    check_case("ldvm", tables, folder / "ldvm_coarse.toml")
+    assert check_case("ldvm", tables, folder / "ldvm_coarse.toml")[0] == 0

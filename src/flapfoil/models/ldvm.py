@@ -102,7 +102,9 @@ def march_case(kin, family, options, speed, chord, pivot, density, lesp, warm=0)
     kin = warmed(kin, warm)
     warm = kin["t"].size - n
 
-    m = timestep.substeps(float(kin["t"][1] - kin["t"][0]), speed, chord, options.max_step_chords)
+    dt = float(kin["t"][1] - kin["t"][0])
+    m = max(timestep.substeps(dt, speed, chord, options.max_step_chords),
+            timestep.substeps(dt, timestep.edge_speed(kin, speed, chord, pivot), chord, options.max_edge_step_chords))
     fine = timestep.refine(kin, m)
     xi, gk, proj = quadrature()
     yc, slope, ycint, area = camber_at_nodes(family)

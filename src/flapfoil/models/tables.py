@@ -102,6 +102,9 @@ class LdvmTable(CaseTable):
                              "first sample, so that the start-up's leading-edge shedding has settled")
     max_step_chords: float = Field(0.025, gt=0, le=0.2, description="largest time step U dt / c; coarser "
                                    "case samples are subdivided")
+    max_edge_step_chords: float = Field(0.05, gt=0, le=0.5, description="largest travel of either edge through "
+                                        "the water per step / c (fast heave and pitch); coarser samples are "
+                                        "subdivided")
 
 
 class UvlmTable(CaseTable):

@@ -4,7 +4,12 @@ The shed wake resolves the circulation history in segments of about U dt, so the
 bounded in chords travelled: U dt / c <= max_step (0.05 by default, the step at which the
 Wagner, Theodorsen and Garrick checks of tests/test_panel.py pass). A case sampled more
 coarsely (low reduced frequency: U dt / c = 2 pi / (2 k steps_per_cycle)) is marched with
-m = ceil(U dt / (c max_step)) sub-steps per sample and reported at its own samples.
+m = ceil(U dt / (c max_step)) sub-steps per sample and reported at its own samples. A march
+that places each new vortex from the edge it leaves (the LDVM) is also bounded in the edges'
+own travel through the water: V_edge dt / c <= max_edge_step, V_edge the largest speed of the
+leading or trailing edge relative to the water (heave and pitch rates included; at k 2.6 and
+h0/c 0.75 it is 4.4 U, and a new vortex a third of the way to the last one lands 0.1 c off the
+edge, where the two-vortex shedding solve turns singular).
 
 Between two samples heave and pitch follow the cubic Hermite interpolant of the values and
 rates (exact for cubics; for a harmonic motion the error is below (omega dt)^4 / 384 of the
@@ -29,6 +34,15 @@ MAX_STEP_CHORDS = 0.05
 def substeps(dt: float, speed: float, chord: float, max_step: float = MAX_STEP_CHORDS) -> int:
     """Sub-steps per sample so that U dt / (c m) <= max_step."""
     return max(1, math.ceil(speed * dt / (chord * max_step) * (1.0 - 1e-12)))
+
+
+def edge_speed(kin: dict, speed: float, chord: float, pivot: float) -> float:
+    """Largest speed of the leading or trailing edge relative to the water over the samples: the
+    edge at chordwise arm a from the pivot (a = -x_p c, (1 - x_p) c) moves at
+    (-U - a theta_dot sin theta, h_dot - a theta_dot cos theta)."""
+    theta, rate = kin["theta"], kin["theta_dot"]
+    arms = np.array([-pivot, 1.0 - pivot])[:, None] * chord
+    return float(np.max(np.hypot(-speed - arms * rate * np.sin(theta), kin["h_dot"] - arms * rate * np.cos(theta))))
 
 
 def _monotone(p0, p1, r0, r1, step):
