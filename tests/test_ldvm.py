@@ -173,12 +173,15 @@ def test_agrees_with_the_ludvm_peer_on_the_papers_motion():
 def test_kinsey_dumas_case_one_extraction_efficiency():
     """Kinsey & Dumas (2008) case I: NACA 0015 turbine at Re 1100 (f* 0.14, theta0 76.33 deg,
     h0 = c, pivot c/3): efficiency within 10 % of their 33.7 % and of the project's CFD's 34.2 %
-    (docs/cfd.md). Laminar flat-plate friction (NeuralFoil stops at Re 3e3)."""
+    (docs/cfd.md). Laminar flat-plate friction (NeuralFoil stops at Re 3e3). Its leading-edge
+    shedding varies from cycle to cycle, so the mean is taken over 8 cycles, as an experiment's
+    would be (measured: 36.4 %; over 2 cycles 36.8 % or 37.3 %, depending on the order of a sum's
+    terms in the kernel, and 36.5 % at 600 steps)."""
     case = case_from_dict({"flow": {"speed": 1.0, "viscosity": 0.1 / 1100},
                            "foil": {"chord": 0.1, "section": "NACA0015", "morph_section": "NACA0015", "pivot": 1 / 3},
                            "motion": {"frequency_hz": 1.4, "heave_over_chord": 1.0, "pitch_amplitude_deg": 76.33,
                                       "phase_deg": 90.0},
-                           "simulation": {"model": "ldvm", "cycles": 2, "settle_cycles": 2, "steps_per_cycle": 300},
+                           "simulation": {"model": "ldvm", "cycles": 8, "settle_cycles": 2, "steps_per_cycle": 300},
                            "ldvm": {"friction": "flat-plate"}})
     eta = runner.run_case(case, foils=("symmetric",)).metrics["symmetric"]["extraction_efficiency"]
     for reference in (0.337, 0.342):

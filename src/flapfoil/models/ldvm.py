@@ -114,6 +114,10 @@ def march_case(kin, family, options, speed, chord, pivot, density, lesp, warm=0)
             fine["delta_dot"], float(speed), float(chord), float(pivot), float(density), xi, gk, proj, yc, slope,
             ycint, float(lesp), options.core_over_chord * chord, options.far_wake_chords,
             options.lump_over_chord, options.drop_chords, area, out, wake)
+    bad = ~np.isfinite(out).all(axis=1)
+    if bad.any():
+        raise RuntimeError(f"ldvm: the free wake diverged at t = {fine['t'][np.argmax(bad)]:.4g} s; a smaller step "
+                           "([ldvm] max_step_chords, max_edge_step_chords) may hold it")
     loads = _hat(out[:, :k.A0], m)
     return np.concatenate([loads, out[::m, k.A0:]], axis=1)[warm:], wake[wake[:, 3] >= 0]
 
