@@ -253,3 +253,15 @@ def test_optimize_verify_cfd_confirms_with_real_cfd_runs_and_refits(tmp_path):
     sigma = after["mean_thrust_n_std"] / after["mean_thrust_n"]
     assert abs(math.log(after["mean_thrust_n"] / cfd)) <= 2 * sigma
     assert abs(after["mean_thrust_n"] - cfd) < abs(first["predicted"]["morphing"]["mean_thrust_n"] - cfd)
+
+
+def test_the_cfd_check_runs_as_the_reference_set_unless_the_file_says_otherwise():
+    """A candidate's CFD run joins the set it refits: coarse mesh, 1 + 1 cycles (an optimisation
+    file without [base.cfd] once ran the medium mesh over 1 + 3 cycles, ten times the cost);
+    the file's own settings win."""
+    from flapfoil.validation.verify import _as_reference_run
+
+    plain = case_from_dict(_as_reference_run({"simulation": {"model": "cfd"}}))
+    assert (plain.table("cfd").mesh, plain.simulation.cycles, plain.simulation.settle_cycles) == ("coarse", 1, 1)
+    own = case_from_dict(_as_reference_run({"simulation": {"model": "cfd", "cycles": 2}, "cfd": {"mesh": "medium"}}))
+    assert (own.table("cfd").mesh, own.simulation.cycles, own.simulation.settle_cycles) == ("medium", 2, 1)

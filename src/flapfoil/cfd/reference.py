@@ -37,6 +37,11 @@ COLUMNS = ("point", "strouhal", "alpha_max_deg", "theta0_deg", "heave_over_chord
 TEXT_COLUMNS = ("point", "mesh", "camber_ramp", "versions", "date")
 
 
+#: How every reference point runs (the grid's, the sample's in cfd_reference_sweep.toml, and the
+#: CFD checks of `optimize --verify cfd`, which join the set): coarse mesh, 1 settling + 1 cycle.
+RUN_SETTINGS = {"simulation": {"cycles": 1, "settle_cycles": 1}, "cfd": {"mesh": "coarse"}}
+
+
 @dataclass(frozen=True)
 class Point:
     """One reference motion: its case tables (model cfd, coarse mesh, 1 + 1 cycles unless said)."""
@@ -58,8 +63,8 @@ def _grid_point(name: str, strouhal: float, alpha_max_deg: float | None = None) 
               "camber_transition_time": 0.5}
     if alpha_max_deg is not None:              # None: the paper's theta0 = 10 deg
         motion["alpha_max_deg"] = alpha_max_deg
-    return Point(name, {"motion": motion, "simulation": {"model": "cfd", "cycles": 1, "settle_cycles": 1},
-                        "cfd": {"mesh": "coarse"}})
+    return Point(name, {"motion": motion, "simulation": {"model": "cfd", **RUN_SETTINGS["simulation"]},
+                        "cfd": dict(RUN_SETTINGS["cfd"])})
 
 
 GRID = (_grid_point("paper", 0.3),) + tuple(_grid_point(f"St{st:g}_a{a:g}", st, a)

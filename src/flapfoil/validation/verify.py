@@ -27,6 +27,19 @@ IMPROVEMENT = 1e-3
 SAMPLES = "cfd_runs.json"
 
 
+def _as_reference_run(tables: dict) -> dict:
+    """The candidate's CFD run as the reference set's runs are made (cfd.reference.RUN_SETTINGS:
+    coarse mesh, 1 + 1 cycles), so that it joins the set on equal terms; what the optimisation
+    file's base sets ([base.cfd] mesh, [base.simulation] cycles) wins."""
+    from ..cfd.reference import RUN_SETTINGS
+
+    out = copy.deepcopy(tables)
+    for table, values in RUN_SETTINGS.items():
+        for key, value in values.items():
+            out.setdefault(table, {}).setdefault(key, value)
+    return out
+
+
 def _with_model(tables: dict, model: str, **extra) -> dict:
     out = copy.deepcopy(tables)
     out.setdefault("simulation", {})["model"] = model
@@ -104,7 +117,8 @@ def verify(problem: opt.Problem, folder: Path, budget: int = 6, executor=None, e
         found = opt.run(replace(problem, base=cal_tables), executor)
         tables = case_data(problem.base, found["variables"])
         predicted = run_case(case_from_dict(case_data(cal_tables, found["variables"]), "candidate")).as_json()
-        cfd = cfd_run(_with_model(tables, "cfd"), next(iter(problem.variables)), folder / f"cfd_{k}", executor)
+        cfd = cfd_run(_as_reference_run(_with_model(tables, "cfd")), next(iter(problem.variables)),
+                      folder / f"cfd_{k}", executor)
         runs.append(calibration.sample_of(f"verify{k}", cfd))
         calibration.save_samples(runs, folder / SAMPLES)
         res, guess = _res(cfd), _res(predicted)
