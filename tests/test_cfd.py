@@ -203,20 +203,38 @@ def test_short_run_forces_are_finite_and_the_foil_pushes_water(serial_run):
     assert np.mean(force[late, 2]) < 0
 
 
-@pytest.mark.xfail(strict=False, reason=(
-    "fails on a freshly installed machine at the last commit where CI passed too (e6263b0): the mirrored "
-    "run's vertical force is 3.9-4.3 % of the peak off at t = 0.031 s and 0.047 s (the test allows 3 %), the "
-    "same with gmsh 4.15.1 and 4.15.2; later samples agree within 0.1 %. Cause not yet found"))
-def test_mirrored_motion_mirrors_the_forces(serial_run, tmp_path):
-    """Heave, pitch and camber mirrored (docs/conventions.md): thrust unchanged, vertical force
-    reversed, up to the mesh's own asymmetry (gmsh's unstructured cells are not mirror images)."""
-    job, _, force = serial_run
-    mirrored = _short_run(_mirrored(job), tmp_path / "mirror")
-    at = lambda f, col: np.interp(job.t[job.t <= SHORT], f[:, 0], f[:, col])  # noqa: E731
-    keep = job.t[job.t <= SHORT] > 0.02       # past the impulsive start
-    scale = np.max(np.abs(at(force, 2)[keep]))
-    np.testing.assert_allclose(at(mirrored, 1)[keep], at(force, 1)[keep], atol=0.03 * scale)
-    np.testing.assert_allclose(at(mirrored, 2)[keep], -at(force, 2)[keep], atol=0.03 * scale)
+def _on_mirrored_mesh(job, original: Path, folder: Path) -> Path:
+    """The mirrored job's case (its own motion, boundary data and wall files) on the mirror image
+    of the original's mesh: the original's cells turned half a turn about the x axis, (x, y, z)
+    -> (x, -y, T - z), exact in floating point and orientation-preserving, so each cell is the
+    mirror image of the original's one at the same index. (gmsh meshes the mirrored shape into
+    other, unmirrored cells; their asymmetry, 3.9-6 % of the peak vertical force here and under
+    3 % on another machine's gmsh build, would hide a sign error of the same size.) The frozen
+    motion diffusivity, 1 / wall distance, is a mirror-invariant face field: the original's."""
+    jobs.write(job, folder)
+    shutil.rmtree(folder / "constant" / "polyMesh")
+    shutil.copytree(original / "constant" / "polyMesh", folder / "constant" / "polyMesh")
+    openfoam.run(["transformPoints", "-scale", "(1 -1 -1)"], folder, "transformPoints.mirror")
+    openfoam.run(["transformPoints", "-translate", f"(0 0 {mesh.THICKNESS!r})"], folder, "transformPoints.shift")
+    if job.morphing:
+        shutil.copy(original / "constant" / foamcase.DIFFUSIVITY, folder / "constant" / foamcase.DIFFUSIVITY)
+    return folder
+
+
+def test_mirrored_motion_on_the_mirrored_mesh_mirrors_the_forces(serial_run, tmp_path):
+    """Heave, pitch and camber mirrored (docs/conventions.md) on the mirror image of the mesh:
+    thrust unchanged and vertical force reversed, sample for sample, impulsive start and camber
+    ramp included, to the solver's round-off (measured: 4e-14 of the peak vertical force; allowed
+    1e-9). The camber left unmirrored is off by 1.8x the peak."""
+    job, folder, force = serial_run
+    mirror = _on_mirrored_mesh(_mirrored(job), folder, tmp_path / "mirror")
+    solve.march(mirror, 1, SHORT, progress=False)
+    mirrored = results.table(mirror / "postProcessing" / "forces", "force.dat")
+    assert mirrored.shape == force.shape
+    np.testing.assert_array_equal(mirrored[:, 0], force[:, 0])   # the same adaptive steps
+    scale = np.max(np.abs(force[:, 2]))
+    np.testing.assert_allclose(mirrored[:, 1], force[:, 1], rtol=0, atol=1e-9 * scale)
+    np.testing.assert_allclose(mirrored[:, 2], -force[:, 2], rtol=0, atol=1e-9 * scale)
 
 
 MPI_STRETCH = 0.01  # s: the first hundred-odd steps, inside the camber ramp
