@@ -199,3 +199,17 @@ def test_lifting_line_wraps_it_and_costs_thrust_at_aspect_ratio_one():
     h = finite.histories["symmetric"]
     assert h.extra["span_residual"] < 2e-4
     assert 0.3 < finite.metrics["symmetric"]["mean_thrust_n"] / two_d.metrics["symmetric"]["mean_thrust_n"] < 0.9
+
+
+def test_a_march_whose_loads_turn_non_finite_stops_with_a_one_line_reason():
+    """The kernel divides as IEEE does (no zero-division check in its loops), so a march that
+    diverges would return inf or NaN loads: march_case refuses them instead of passing them on.
+    A NaN in the camber rate at one sample stands in for a divergence."""
+    n = 200
+    t = np.arange(n) * 0.02 * C / U
+    zero = np.zeros(n)
+    rate = zero.copy()
+    rate[50] = np.nan
+    kin = dict(t=t, h=zero, h_dot=zero, theta=np.full(n, 0.05), theta_dot=zero, delta=zero, delta_dot=rate)
+    with pytest.raises(RuntimeError, match=r"^ldvm: the free wake diverged at t = [0-9.]+ s; a smaller step"):
+        ldvm.march_case(kin, FAMILY, ldvm.LdvmTable(**ATTACHED), U, C, 1 / 3, RHO, 1e3)

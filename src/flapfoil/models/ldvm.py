@@ -92,6 +92,16 @@ def warmed(kin, samples):
             for key, v in kin.items()}
 
 
+def substeps(kin, options, speed, chord, pivot) -> int:
+    """Sub-steps per sample: the free stream travels at most max_step_chords and either edge at
+    most max_edge_step_chords through the water per step (docs/ldvm.md, panel/timestep.py)."""
+    from ..panel import timestep
+
+    dt = float(kin["t"][1] - kin["t"][0])
+    return max(timestep.substeps(dt, speed, chord, options.max_step_chords),
+               timestep.substeps(dt, timestep.edge_speed(kin, speed, chord, pivot), chord, options.max_edge_step_chords))
+
+
 def march_case(kin, family, options, speed, chord, pivot, density, lesp, warm=0):
     """Per-sample loads (ldvm_kernel columns) of one case, kin: 1-D arrays of the motion, after
     `warm` samples of lead-in (`warmed`)."""
@@ -102,9 +112,7 @@ def march_case(kin, family, options, speed, chord, pivot, density, lesp, warm=0)
     kin = warmed(kin, warm)
     warm = kin["t"].size - n
 
-    dt = float(kin["t"][1] - kin["t"][0])
-    m = max(timestep.substeps(dt, speed, chord, options.max_step_chords),
-            timestep.substeps(dt, timestep.edge_speed(kin, speed, chord, pivot), chord, options.max_edge_step_chords))
+    m = substeps(kin, options, speed, chord, pivot)
     fine = timestep.refine(kin, m)
     xi, gk, proj = quadrature()
     yc, slope, ycint, area = camber_at_nodes(family)
