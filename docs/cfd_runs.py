@@ -5,13 +5,14 @@ started again; results go to small files in src/flapfoil/data/ (committed), figu
 docs/figures/.
 
     python docs/cfd_runs.py run [NAME ...]   # run the plan (or the named runs), most important first
+    python docs/cfd_runs.py run sample [N]   # the reference sweep's points via `flapfoil sweep` (N = 2 workers)
     python docs/cfd_runs.py write            # data files from every finished run (instant)
     python docs/cfd_runs.py status           # which runs are finished, which are still to run
 
 The plan: the paper's case at the medium mesh (the verdict), at the coarse one, the reference
 grid (St 0.2/0.3/0.4 x alpha_max 15/25 deg + the paper's point, coarse), the validation cases
 (steady NACA 0012, small-amplitude heave against Garrick, Kinsey & Dumas' power extraction),
-the smooth-ramp paper's case (256 and 512 steps a cycle), the reference set's design-space
+the smooth-ramp paper's case (coarse at 256 and 512 steps a cycle, medium), the reference set's design-space
 sample (31 Latin-hypercube points, rigid foils first, three of them again on the medium mesh),
 the fine mesh, and the coarse mesh at half the time step (Co 1). The verdict's and the grid's
 runs use linear camber ramps, as when they were made; their results are stored in data/, and
@@ -24,11 +25,13 @@ import csv
 import dataclasses
 import json
 import math
+import subprocess
 import sys
 import time
 from pathlib import Path
 
 import numpy as np
+import platformdirs
 
 import flapfoil
 from flapfoil import models
@@ -155,10 +158,11 @@ def plan() -> dict:
     runs.update({"kinsey_dumas_I": (kinsey_dumas_case("I"), SYMMETRIC)})
     # the design-space sample, rigid foils first (their case files do not depend on the camber schedule),
     # then three of its points on the medium mesh (the mesh error of the whole set)
-    # the smooth ramp on the paper's case: the verdict's coarse run again, and its peak forces'
-    # convergence (sample interval and solver step halved)
+    # the smooth ramp on the paper's case: the verdict's coarse and medium runs again, and the coarse
+    # peak forces' convergence (sample interval and solver step halved)
     runs.update({"paper_smooth_coarse": (paper("coarse", cycles=1, ramp="smooth"), FOILS),
-                 "paper_smooth_coarse_512": (paper("coarse", courant=1.0, cycles=1, ramp="smooth", steps=512), FOILS)})
+                 "paper_smooth_coarse_512": (paper("coarse", courant=1.0, cycles=1, ramp="smooth", steps=512), FOILS),
+                 "paper_smooth_medium": (paper("medium", ramp="smooth"), FOILS)})
     sample = {f"reference_{p.name}": _one_rank(p.case()) for p in reference.sample()[0]}
     runs.update({f"{name}_symmetric": (case, SYMMETRIC) for name, case in sample.items()})
     runs.update({name: (case, FOILS) for name, case in sample.items()})
@@ -218,10 +222,28 @@ def status():
     for name, why in reference.sample()[1].items():
         print(f"reference_{name:26s} skipped: {why}")
     print(f"{len(missing)} still to run: python docs/cfd_runs.py run {' '.join(missing)}" if missing else "all finished")
+    if any(name.startswith("reference_lhs") and not name.endswith("_medium") for name in missing):
+        print("the sample's coarse points, through the sweep machinery: python docs/cfd_runs.py run sample")
+
+
+#: where `run sample` keeps the reference sweep's checkpoints and Dataset
+SAMPLE_OUT = Path(platformdirs.user_cache_dir("flapfoil")) / "reference_sweep"
+
+
+def run_sample(processes: int = 2):
+    """The reference set's design-space sample through the sweep machinery: `flapfoil sweep` of
+    data/cfd_reference_sweep.toml, one task per point and foil on `processes` local workers,
+    resumed (the CFD cache answers finished cases at once and resumes the others)."""
+    spec = DATA / "cfd_reference_sweep.toml"
+    subprocess.run([sys.executable, "-m", "flapfoil", "sweep", str(spec), "--processes", str(processes),
+                    "--out", str(SAMPLE_OUT), "--resume"], check=True)
 
 
 def run(names):
-    """The named runs in the order given (all of the plan, in its order, when none is named)."""
+    """The named runs in the order given (all of the plan, in its order, when none is named);
+    `sample`: the reference sweep (run_sample)."""
+    if names[:1] == ["sample"]:                # sample [WORKERS]
+        return run_sample(*map(int, names[1:]))
     runs = plan()
     unknown = [n for n in names if n not in runs]
     if unknown:
