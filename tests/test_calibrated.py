@@ -265,3 +265,16 @@ def test_the_cfd_check_runs_as_the_reference_set_unless_the_file_says_otherwise(
     assert (plain.table("cfd").mesh, plain.simulation.cycles, plain.simulation.settle_cycles) == ("coarse", 1, 1)
     own = case_from_dict(_as_reference_run({"simulation": {"model": "cfd", "cycles": 2}, "cfd": {"mesh": "medium"}}))
     assert (own.table("cfd").mesh, own.simulation.cycles, own.simulation.settle_cycles) == ("medium", 2, 1)
+
+
+def test_the_verify_loop_stops_only_on_a_cfd_verified_best():
+    """A candidate the CFD puts outside a constraint ends nothing: with no feasible run yet, a worse
+    infeasible candidate does not stop the loop (it once stopped after 2 of 6 runs with no feasible
+    optimum); a feasible run beats any infeasible one, and among feasible ones the higher CFD objective."""
+    from flapfoil.validation.verify import _better, _verified
+
+    infeasible, worse = {"feasible": False, "objective": 0.030}, {"feasible": False, "objective": 0.012}
+    feasible, better = {"feasible": True, "objective": 0.004}, {"feasible": True, "objective": 0.005}
+    assert not _verified(None) and not _verified(infeasible) and not _better(worse, infeasible)
+    assert _better(feasible, infeasible) and not _better(infeasible, feasible) and _verified(feasible)
+    assert _better(better, feasible) and not _better(feasible, better)

@@ -5,7 +5,8 @@ Iteration k: the calibrated model (fitted to the stored CFD set plus the runs so
 under the problem's constraints; the CFD runs the best candidate through the sweep machinery (so
 a Dask cluster can run it); the run joins the samples and the model is refitted. The loop stops
 when the budget of CFD runs is spent or the CFD-verified best stops improving (a feasible CFD
-objective no better than the best so far by IMPROVEMENT). The optimum reported is the best
+objective no better than the best so far by IMPROVEMENT; while no candidate is feasible in the
+CFD, the loop goes on). The optimum reported is the best
 candidate whose CFD numbers meet every constraint; with none, the best candidate, marked infeasible.
 """
 
@@ -97,6 +98,13 @@ def _better(a: dict, b: dict | None) -> bool:
     return a["objective"] > b["objective"] + IMPROVEMENT * abs(b["objective"])
 
 
+def _verified(best: dict | None) -> bool:
+    """Whether there is a CFD-verified best to stop on: one that meets every constraint in the CFD.
+    Until then a candidate that is no better does not end the loop (the refit has learnt where
+    the constraint binds), and the search goes on while the budget lasts."""
+    return best is not None and best["feasible"]
+
+
 def verify(problem: opt.Problem, folder: Path, budget: int = 6, executor=None, echo=print) -> dict:
     """The CFD-verified optimum of `problem` (docs/calibrated.md); the CFD runs, the refits and
     the samples go to `folder`; at most `budget` CFD runs."""
@@ -137,7 +145,7 @@ def verify(problem: opt.Problem, folder: Path, budget: int = 6, executor=None, e
                  "feasible": feasible}
         if _better(entry, best):
             best = entry
-        elif k > 1:
+        elif _verified(best):
             break                                   # the CFD-verified best stopped improving
     return {"optimum": best["optimum"], "predicted": best["predicted"], "cfd": best["cfd"],
             "feasible": best["feasible"], "objective_cfd": best["objective"], "iterations": iterations,
