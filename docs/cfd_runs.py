@@ -213,6 +213,8 @@ def status():
               for r in reference.load(DATA / "cfd_reference.csv")}
     for file, runs in (("cfd_verdict.json", VERDICT_RUNS), ("cfd_validation.json", VALIDATION_RUNS)):
         stored |= set(runs) if (DATA / file).exists() else set()
+    if (DATA / "cfd_smooth_ramp.json").exists():
+        stored |= set(json.loads((DATA / "cfd_smooth_ramp.json").read_text())["runs"])
     missing = []
     for name, (case, foils) in plan().items():
         done = finished(case, foils)
@@ -269,7 +271,8 @@ def write():
     run only some of them keeps the stored files)."""
     results = {name: run_case(case, "cfd", foils) for name, (case, foils) in plan().items() if finished(case, foils)}
     write_reference(results)
-    for name, runs, writer in (("cfd_verdict.json", VERDICT_RUNS, write_verdict),
+    for name, runs, writer in (("cfd_smooth_ramp.json", SMOOTH_RUNS[:2], write_smooth),
+                               ("cfd_verdict.json", VERDICT_RUNS, write_verdict),
                                ("cfd_validation.json", VALIDATION_RUNS, write_validation)):
         missing = [r for r in runs if r not in results]
         if missing:
@@ -326,6 +329,40 @@ def write_verdict(results: dict):
             r = run_case(paper(transition=transition), model)
             out["fast_models"][f"{model}@{transition:g}s"] = {**summary(r), "model": model, "transition_s": transition}
     _save("cfd_verdict.json", out)
+
+
+#: the smooth-ramp study (cfd_smooth_ramp.json): the coarse paper's case at 256 samples a cycle and
+#: Courant 2, at 512 and Courant 1 (sample interval and solver step halved), and the medium verdict run
+SMOOTH_RUNS = ("paper_smooth_coarse", "paper_smooth_coarse_512", "paper_smooth_medium")
+
+
+def write_smooth(results: dict):
+    """cfd_smooth_ramp.json: the paper's case on smooth camber ramps. The peak vertical force and
+    the means at both resolutions and their change (the issue's < 2 %), the fast models on the
+    same two schedules, and how far the means moved from the linear-ramp verdict (coarse: its
+    mesh study's coarse level; medium: the verdict), from the stored cfd_verdict.json."""
+    verdict = json.loads((DATA / "cfd_verdict.json").read_text())
+    linear = {"paper_smooth_coarse": verdict["mesh_study"]["levels"]["coarse"],
+              "paper_smooth_medium": verdict["verdict"]}
+    out = {"runs": {}, "peak_change": {}, "fast_models": {}}
+    for name in SMOOTH_RUNS:
+        if name in results:
+            run = out["runs"][name] = summary(results[name])
+            if name in linear:
+                run["change_from_linear"] = {f"{foil}_{k}": run[foil][k] / linear[name][foil][k] - 1
+                                             for foil in FOILS for k in ("mean_thrust_n", "peak_vertical_n")}
+                run["change_from_linear"]["thrust_gain"] = run["thrust_gain"] / linear[name]["thrust_gain"] - 1
+    if {"paper_smooth_coarse", "paper_smooth_coarse_512"} <= set(out["runs"]):
+        a, b = out["runs"]["paper_smooth_coarse"], out["runs"]["paper_smooth_coarse_512"]
+        out["peak_change"]["cfd"] = {f"{foil}_{k}": b[foil][k] / a[foil][k] - 1
+                                     for foil in FOILS for k in ("peak_vertical_n", "mean_thrust_n")}
+    for model in models.fast_models(two_dimensional=True):
+        r = {steps: run_case(paper(ramp="smooth", steps=steps), model) for steps in (256, 512)}
+        out["fast_models"][model] = {steps: {foil: {k: m[k] for k in ("peak_vertical_n", "mean_thrust_n")}
+                                             for foil, m in x.metrics.items()} for steps, x in r.items()}
+        out["peak_change"][model] = {f"{foil}_{k}": r[512].metrics[foil][k] / r[256].metrics[foil][k] - 1
+                                     for foil in FOILS for k in ("peak_vertical_n", "mean_thrust_n")}
+    _save("cfd_smooth_ramp.json", out)
 
 
 def _cells(result) -> int:

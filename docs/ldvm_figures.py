@@ -53,14 +53,21 @@ def wake():
     plt.close(fig)
 
 
+#: the CFD runs of the paper's case the histories figure can use, best first (the first one cached)
+PAPER_RUNS = (("medium, smooth ramps", dict(mesh="medium", ramp="smooth")),
+              ("coarse, smooth ramps", dict(mesh="coarse", cycles=1, ramp="smooth")),
+              ("medium, linear ramps", dict(mesh="medium")))
+
+
 def paper_histories():
-    """Thrust and vertical force over the measured cycles: CFD (medium mesh, cached) against LDVM
-    and the other fast models, both foils, the CFD's camber schedule."""
-    case = paper("medium")
-    if not finished(case):
-        print("paper's case (medium mesh) is not in the CFD cache: ldvm_paper_histories.png not written")
+    """Thrust and vertical force over the measured cycles: the CFD (the best cached run of
+    PAPER_RUNS) against LDVM and the other fast models, both foils, the CFD's camber schedule."""
+    cached = [(label, paper(**kw)) for label, kw in PAPER_RUNS if finished(paper(**kw))]
+    if not cached:
+        print("no paper's-case CFD run in the cache: ldvm_paper_histories.png not written")
         return
-    runs = {"cfd (OpenFOAM, medium)": run_case(case), **{name: run_case(case, name) for name in FAST}}
+    label, case = cached[0]
+    runs = {f"cfd (OpenFOAM, {label})": run_case(case), **{name: run_case(case, name) for name in FAST}}
     fig, axes = plt.subplots(2, 2, figsize=(11, 6.5), sharex=True)
     for j, foil in enumerate(("symmetric", "morphing")):
         for i, (attr, label) in enumerate((("thrust", "thrust [mN]"), ("vertical", "vertical force [mN]"))):
@@ -104,7 +111,9 @@ def reference_points():
         ax.set_ylabel(f"{label}, model")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
-    fig.suptitle("Fast models against the CFD reference points (St 0.2-0.4, alpha_max 15-33 deg)", fontsize=10)
+    span = lambda k: f"{min(r[k] for r in rows):.2g}-{max(r[k] for r in rows):.2g}"  # noqa: E731
+    fig.suptitle(f"Fast models against the CFD reference set ({len(rows)} points, coarse mesh: St "
+                 f"{span('strouhal')}, alpha_max {span('alpha_max_deg')} deg)", fontsize=10)
     fig.tight_layout()
     fig.savefig(FIGURES / "ldvm_cfd_reference.png", dpi=110)
     plt.close(fig)

@@ -29,7 +29,12 @@ def test_smooth_ramp_peak_force_converges_in_the_panel_method():
     assert max(smooth) < 0.2 * min(linear)
 
 
-@pytest.mark.parametrize("model", ["quasi-steady", "quasi-steady+added-mass", "theodorsen", "dynamic-stall"])
+LDVM_STEP = pytest.mark.xfail(strict=True, reason="LDVM's shedding moves with its step (docs/ldvm.md): the "
+                               "morphing foil's peak 0.306 / 0.288 / 0.265 N at 256 / 512 / 1024 steps")
+
+
+@pytest.mark.parametrize("model", ["quasi-steady", "quasi-steady+added-mass", "theodorsen", "dynamic-stall",
+                                   pytest.param("ldvm", marks=LDVM_STEP)])
 def test_smooth_ramp_peak_force_converges(model):
     peaks = [_peak(model, n, "smooth") for n in (256, 512)]
     assert np.isfinite(peaks).all()
