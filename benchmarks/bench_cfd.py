@@ -1,5 +1,6 @@
 """CFD cost: cells, solver steps and CPU time per cycle at each mesh level (from the kept cases
-of docs/cfd_runs.py's paper's-case runs: the verdict's cost is the medium line), and the MPI
+of docs/cfd_runs.py's paper's-case runs: the verdict's cost is the medium line; the smooth-ramp
+runs were made with the cheaper morphing step), and the MPI
 speed-up from 1 to 2 ranks measured now on the same stretch of the paper's case (medium mesh,
 morphing foil), and with --coarse-wall the wall time of the coarse paper's case from an empty
 cache (1 + 1 cycles, both foils; on 2 cores flapfoil runs them at once) with each foil's steps and
@@ -53,20 +54,25 @@ def _folders(case) -> dict:
     return {foil: solve.cache_root() / jobs.key(cfd.jobs(setup, motion_for(c, foil, d))[0]) for foil in FOILS}
 
 
+#: the paper's-case runs of the plan whose cost is printed: each mesh level (linear ramps, the
+#: verdict's), and the smooth-ramp coarse and medium runs (the cheaper morphing step's)
+COST_RUNS = tuple(f"paper_{level}" for level in LEVELS) + ("paper_smooth_coarse", "paper_smooth_medium")
+
+
 def per_level():
     """Cost of the paper's-case runs of the plan at each mesh level (kept cases' logs)."""
-    print("level   foil       cells  cycles  steps/cycle  CPU s/step  CPU min/cycle  CPU min (run)")
+    print("run                  foil       cells  cycles  steps/cycle  CPU s/step  CPU min/cycle  CPU min (run)")
     runs = plan()
-    for level in LEVELS:
-        case, _ = runs[f"paper_{level}"]
+    for name in COST_RUNS:
+        case, _ = runs[name]
         if not finished(case):
-            print(f"{level:7s} (not run yet: python docs/cfd_runs.py run paper_{level})")
+            print(f"{name:20s} (not run here yet: python docs/cfd_runs.py run {name})")
             continue
         cycles = case.simulation.cycles + case.simulation.settle_cycles
         for foil, folder in _folders(case).items():
             steps = results.Forces.load(folder / solve.RESULT).steps
             per_step = _cpu_per_step(folder / "log.pimpleFoam")
-            print(f"{level:7s} {foil:9s} {json.loads((folder / solve.MESH_REPORT).read_text())['cells']:6d}  "
+            print(f"{name:20s} {foil:9s} {json.loads((folder / solve.MESH_REPORT).read_text())['cells']:6d}  "
                   f"{cycles:6d}  {steps / cycles:11.0f}  {per_step:10.3f}  {steps / cycles * per_step / 60:13.1f}  "
                   f"{steps * per_step / 60:13.1f}")
 
