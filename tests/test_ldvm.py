@@ -105,6 +105,16 @@ def test_halving_the_step_changes_thrust_and_peak_little():
         assert float(fine[key]) == pytest.approx(float(coarse[key]), rel=0.02)
 
 
+@pytest.mark.xfail(strict=True, reason="with shedding the march moves with its step (docs/ldvm.md, The time "
+                   "step with shedding): 0.5085 -> 0.4830 in C_T, -5.0 %")
+def test_halving_the_step_with_shedding_changes_thrust_little():
+    """The LUDVM peer's protocol (paper's motion, inviscid, LESP_crit 0.2, 2 cycles from rest + 1):
+    the peer moves by 0.7 % from dt* = 0.015 to 0.0075 (333 -> 667 steps a cycle); so should this."""
+    coarse, fine = (_run(_case(steps=n, cycles=1, settle=2), lesp_crit=0.2, viscous_drag=False, warm_cycles=0)[2]
+                    for n in (333, 667))
+    assert float(fine["mean_thrust_n"]) == pytest.approx(float(coarse["mean_thrust_n"]), rel=0.02)
+
+
 def test_shedding_starts_where_the_attached_lesp_first_exceeds_the_critical_value():
     """Up to the first shedding step both runs are the same march, so the LEV appears exactly at
     the first step where the attached run's |A_0| passes LESP_crit, and never below it (the march
