@@ -29,7 +29,7 @@ def test_smooth_ramp_peak_force_converges_in_the_panel_method():
     assert max(smooth) < 0.2 * min(linear)
 
 
-LDVM_STEP = pytest.mark.xfail(strict=True, reason="LDVM's shedding moves with its step (docs/ldvm.md): the "
+LDVM_STEP = pytest.mark.xfail(strict=True, reason="LDVM's shed LEV circulation moves with its step (docs/ldvm.md): the "
                                "morphing foil's peak 0.306 / 0.288 / 0.265 N at 256 / 512 / 1024 steps")
 
 

@@ -105,11 +105,12 @@ def test_halving_the_step_changes_thrust_and_peak_little():
         assert float(fine[key]) == pytest.approx(float(coarse[key]), rel=0.02)
 
 
-@pytest.mark.xfail(strict=True, reason="with shedding the march moves with its step (docs/ldvm.md, The time "
-                   "step with shedding): 0.5085 -> 0.4830 in C_T, -5.0 %")
+@pytest.mark.xfail(strict=True, reason="the LEV circulation shed falls 5 % a halving of the step (docs/ldvm.md, "
+                   "The time step with shedding): C_T 0.5085 -> 0.4830")
 def test_halving_the_step_with_shedding_changes_thrust_little():
-    """The LUDVM peer's protocol (paper's motion, inviscid, LESP_crit 0.2, 2 cycles from rest + 1):
-    the peer moves by 0.7 % from dt* = 0.015 to 0.0075 (333 -> 667 steps a cycle); so should this."""
+    """The LUDVM peer's protocol (paper's motion, inviscid, LESP_crit 0.2, 2 cycles from rest + 1),
+    333 -> 667 steps a cycle (dt* 0.015 -> 0.0075): the mean thrust within 2 % (the peer's moves by
+    0.7 %, through its lagged A_n rates, while it sheds as this march does)."""
     coarse, fine = (_run(_case(steps=n, cycles=1, settle=2), lesp_crit=0.2, viscous_drag=False, warm_cycles=0)[2]
                     for n in (333, 667))
     assert float(fine["mean_thrust_n"]) == pytest.approx(float(coarse["mean_thrust_n"]), rel=0.02)
