@@ -271,7 +271,7 @@ def write():
     run only some of them keeps the stored files)."""
     results = {name: run_case(case, "cfd", foils) for name, (case, foils) in plan().items() if finished(case, foils)}
     write_reference(results)
-    for name, runs, writer in (("cfd_smooth_ramp.json", SMOOTH_RUNS[:2], write_smooth),
+    for name, runs, writer in (("cfd_smooth_ramp.json", SMOOTH_RUNS[:1], write_smooth),
                                ("cfd_verdict.json", VERDICT_RUNS, write_verdict),
                                ("cfd_validation.json", VALIDATION_RUNS, write_validation)):
         missing = [r for r in runs if r not in results]
