@@ -58,6 +58,18 @@ def test_the_paper_point_is_the_mesh_studys_coarse_run():
     assert paper["thrust_gain"] == pytest.approx(verdict["mesh_study"]["levels"]["coarse"]["thrust_gain"], rel=1e-5)
 
 
+def test_the_smooth_ramp_removes_the_cfds_camber_impulse_and_keeps_the_means():
+    """The paper's case on smooth camber ramps (cfd_smooth_ramp.json) against the linear-ramp run of
+    the mesh study: the morphing foil's peak vertical force loses the ramp ends' impulse (646 -> 221
+    mN), its mean thrust and the gain move by less than 2 %, and the rigid foil, whose motion the
+    ramp does not touch, by less than 0.1 %."""
+    data = json.loads(resources.files("flapfoil").joinpath("data/cfd_smooth_ramp.json").read_text())
+    moved = data["runs"]["paper_smooth_coarse"]["change_from_linear"]
+    assert moved["morphing_peak_vertical_n"] < -0.5
+    assert abs(moved["morphing_mean_thrust_n"]) < 0.02 and abs(moved["thrust_gain"]) < 0.02
+    assert abs(moved["symmetric_mean_thrust_n"]) < 1e-3 and abs(moved["symmetric_peak_vertical_n"]) < 1e-3
+
+
 def test_validate_against_cfd_tabulates_the_fast_models_errors(tmp_path):
     code, out, err = run_subprocess(["validate", "--against", "cfd", "--models", "quasi-steady",
                                      "--out", tmp_path])
