@@ -156,13 +156,13 @@ def plan() -> dict:
     runs.update({f"steady_{a:g}": (steady_case(a), SYMMETRIC) for a in STEADY_ALPHA_DEG})
     runs.update({f"heave_k{k:g}": (heave_case(k), SYMMETRIC) for k in HEAVE_K})
     runs.update({"kinsey_dumas_I": (kinsey_dumas_case("I"), SYMMETRIC)})
-    # the design-space sample, rigid foils first (their case files do not depend on the camber schedule),
-    # then three of its points on the medium mesh (the mesh error of the whole set)
     # the smooth ramp on the paper's case: the verdict's coarse and medium runs again, and the coarse
     # peak forces' convergence (sample interval and solver step halved)
     runs.update({"paper_smooth_coarse": (paper("coarse", cycles=1, ramp="smooth"), FOILS),
                  "paper_smooth_coarse_512": (paper("coarse", courant=1.0, cycles=1, ramp="smooth", steps=512), FOILS),
                  "paper_smooth_medium": (paper("medium", ramp="smooth"), FOILS)})
+    # the design-space sample, rigid foils first (their case files do not depend on the camber schedule),
+    # then three of its points on the medium mesh (the mesh error of the whole set)
     sample = {f"reference_{p.name}": _one_rank(p.case()) for p in reference.sample()[0]}
     runs.update({f"{name}_symmetric": (case, SYMMETRIC) for name, case in sample.items()})
     runs.update({name: (case, FOILS) for name, case in sample.items()})
