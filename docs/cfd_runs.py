@@ -31,7 +31,6 @@ import time
 from pathlib import Path
 
 import numpy as np
-import platformdirs
 
 import flapfoil
 from flapfoil import models
@@ -228,17 +227,17 @@ def status():
         print("the sample's coarse points, through the sweep machinery: python docs/cfd_runs.py run sample")
 
 
-#: where `run sample` keeps the reference sweep's checkpoints and Dataset
-SAMPLE_OUT = Path(platformdirs.user_cache_dir("flapfoil")) / "reference_sweep"
 
 
 def run_sample(processes: int = 2):
     """The reference set's design-space sample through the sweep machinery: `flapfoil sweep` of
     data/cfd_reference_sweep.toml, one task per point and foil on `processes` local workers,
     resumed (the CFD cache answers finished cases at once and resumes the others)."""
+    from flapfoil.polars.cache import cache_dir
+
     spec = DATA / "cfd_reference_sweep.toml"
     subprocess.run([sys.executable, "-m", "flapfoil", "sweep", str(spec), "--processes", str(processes),
-                    "--out", str(SAMPLE_OUT), "--resume"], check=True)
+                    "--out", str(cache_dir() / "reference_sweep"), "--resume"], check=True)
 
 
 def run(names):
@@ -336,6 +335,11 @@ def write_verdict(results: dict):
 SMOOTH_RUNS = ("paper_smooth_coarse", "paper_smooth_coarse_512", "paper_smooth_medium")
 
 
+def _changes(new: dict, old: dict, keys=("mean_thrust_n", "peak_vertical_n")) -> dict:
+    """{foil_key: new / old - 1} of per-foil metrics (foil -> key -> value)."""
+    return {f"{foil}_{k}": new[foil][k] / old[foil][k] - 1 for foil in FOILS for k in keys}
+
+
 def write_smooth(results: dict):
     """cfd_smooth_ramp.json: the paper's case on smooth camber ramps. The peak vertical force and
     the means at both resolutions and their change (the issue's < 2 %), the fast models on the
@@ -349,19 +353,16 @@ def write_smooth(results: dict):
         if name in results:
             run = out["runs"][name] = summary(results[name])
             if name in linear:
-                run["change_from_linear"] = {f"{foil}_{k}": run[foil][k] / linear[name][foil][k] - 1
-                                             for foil in FOILS for k in ("mean_thrust_n", "peak_vertical_n")}
-                run["change_from_linear"]["thrust_gain"] = run["thrust_gain"] / linear[name]["thrust_gain"] - 1
+                run["change_from_linear"] = {**_changes(run, linear[name]),
+                                             "thrust_gain": run["thrust_gain"] / linear[name]["thrust_gain"] - 1}
     if {"paper_smooth_coarse", "paper_smooth_coarse_512"} <= set(out["runs"]):
         a, b = out["runs"]["paper_smooth_coarse"], out["runs"]["paper_smooth_coarse_512"]
-        out["peak_change"]["cfd"] = {f"{foil}_{k}": b[foil][k] / a[foil][k] - 1
-                                     for foil in FOILS for k in ("peak_vertical_n", "mean_thrust_n")}
+        out["peak_change"]["cfd"] = _changes(b, a)
     for model in models.fast_models(two_dimensional=True):
         r = {steps: run_case(paper(ramp="smooth", steps=steps), model) for steps in (256, 512)}
         out["fast_models"][model] = {steps: {foil: {k: m[k] for k in ("peak_vertical_n", "mean_thrust_n")}
                                              for foil, m in x.metrics.items()} for steps, x in r.items()}
-        out["peak_change"][model] = {f"{foil}_{k}": r[512].metrics[foil][k] / r[256].metrics[foil][k] - 1
-                                     for foil in FOILS for k in ("peak_vertical_n", "mean_thrust_n")}
+        out["peak_change"][model] = _changes(r[512].metrics, r[256].metrics)
     _save("cfd_smooth_ramp.json", out)
 
 
