@@ -19,6 +19,7 @@ import pytest
 import xarray as xr
 
 from cli_helpers import run_subprocess
+from flapfoil.cfd import solve
 from flapfoil.sweep import run_sweep, spec_from_dict
 from flapfoil.sweep.dataset import open_result
 from test_cfd import SOLVER_REPRODUCIBILITY, TINY, _content
@@ -64,14 +65,14 @@ def _times(case: Path) -> list[float]:
 
 @pytest.fixture(scope="module")
 def serial(tmp_path_factory):
-    """The sweep in process with its own CFD cache, started in a thread (the Dask test runs beside
-    it); `.result()` is (its output folder, its cache's cfd folder)."""
-    cache = tmp_path_factory.mktemp("serial-cache")
+    """The sweep in process on the session's CFD cache, started in a thread (the Dask test runs
+    beside it); `.result()` is (its output folder, the cache's cfd folder). The first point is
+    TINY itself: where test_cfd's `flapfoil run` of TINY ran first on this worker, its two cases
+    come from the cache (they are the same cases, serially run)."""
     out = tmp_path_factory.mktemp("serial-sweep")
     spec = spec_from_dict(SWEEP)
-    with pytest.MonkeyPatch.context() as mp, ThreadPoolExecutor(1) as pool:
-        mp.setenv("FLAPFOIL_CACHE_DIR", str(cache))
-        future = pool.submit(lambda: (run_sweep(spec, out, fmt="netcdf")[1].parent, cache / "cfd"))
+    with ThreadPoolExecutor(1) as pool:
+        future = pool.submit(lambda: (run_sweep(spec, out, fmt="netcdf")[1].parent, solve.cache_root()))
         yield future
         future.result()
 
