@@ -64,15 +64,19 @@ def _run(case, foil="symmetric", **options):
     return motion, history, cycle_metrics(history, RHO, C, case.foil.span)
 
 
-def test_small_heave_thrust_near_garrick():
-    """Pure heave h0 = 0.05 c at k = 1.26, no shedding: Garrick's thrust. Measured +2.8 % at 300
-    steps per cycle with a 0.005 c core (the discrete wake's offset; docs/ldvm.md); the issue's 2 %
-    is not met yet, so the test holds the measured state."""
+def test_small_heave_thrust_reaches_garrick():
+    """Pure heave h0 = 0.05 c at k = 1.26, no shedding: Garrick's thrust in the limit of a small
+    vortex core and a fine step. The offset is the discrete wake's near field and independent of
+    the amplitude (h0 0.0125-0.05 c): +2.7 % at a 0.005 c core and 300 steps a cycle, +1.4 % at
+    0.00125 c and 1200 steps, +1.0 % at 0.000625 c and 2400 (docs/ldvm.md)."""
     case = _case(heave_over_chord=0.05, strouhal=0.02, pitch_deg=0.0, settle=3)
-    motion, history, metrics = _run(case, **ATTACHED, core_over_chord=0.005)
-    garrick = theodorsen(setup_of(case, TheodorsenTable(viscous_drag=False)), motion, None)
-    expected = garrick.extra["garrick_rigid"]["mean_thrust_n"]
-    assert float(metrics["mean_thrust_n"]) == pytest.approx(float(expected), rel=0.035)
+    errors = []
+    for core, steps in ((0.005, 300), (0.00125, 1200)):
+        case.simulation.steps_per_cycle = steps
+        motion, history, metrics = _run(case, **ATTACHED, core_over_chord=core)
+        garrick = theodorsen(setup_of(case, TheodorsenTable(viscous_drag=False)), motion, None)
+        errors.append(float(metrics["mean_thrust_n"]) / float(garrick.extra["garrick_rigid"]["mean_thrust_n"]) - 1)
+    assert abs(errors[1]) < 0.02 and abs(errors[1]) < 0.7 * abs(errors[0]), errors
 
 
 @pytest.mark.parametrize("lesp", [1e3, 0.2])
