@@ -12,7 +12,7 @@ docs/figures/.
 The plan: the paper's case at the medium mesh (the verdict), at the coarse one, the reference
 grid (St 0.2/0.3/0.4 x alpha_max 15/25 deg + the paper's point, coarse), the validation cases
 (steady NACA 0012, small-amplitude heave against Garrick, Kinsey & Dumas' power extraction),
-the smooth-ramp paper's case (coarse at 256 and 512 steps a cycle, medium), the reference set's design-space
+the smooth-ramp paper's case (coarse at 256, 512 and 1024 steps a cycle, medium), the reference set's design-space
 sample (31 Latin-hypercube points, rigid foils first, three of them again on the medium mesh),
 the fine mesh, and the coarse mesh at half the time step (Co 1). The verdict's and the grid's
 runs use linear camber ramps, as when they were made; their results are stored in data/, and
@@ -178,6 +178,7 @@ def plan() -> dict:
     # peak forces' convergence (sample interval and solver step halved)
     runs.update({"paper_smooth_coarse": (paper("coarse", cycles=1, ramp="smooth"), FOILS),
                  "paper_smooth_coarse_512": (paper("coarse", courant=1.0, cycles=1, ramp="smooth", steps=512), FOILS),
+                 "paper_smooth_coarse_1024": (paper("coarse", courant=0.5, cycles=1, ramp="smooth", steps=1024), FOILS),
                  "paper_smooth_medium": (paper("medium", ramp="smooth"), FOILS)})
     # the design-space sample, rigid foils first (their case files do not depend on the camber schedule),
     # then three of its points on the medium mesh (the mesh error of the whole set)
@@ -352,8 +353,10 @@ def write_verdict(results: dict):
 
 
 #: the smooth-ramp study (cfd_smooth_ramp.json): the coarse paper's case at 256 samples a cycle and
-#: Courant 2, at 512 and Courant 1 (sample interval and solver step halved), and the medium verdict run
-SMOOTH_RUNS = ("paper_smooth_coarse", "paper_smooth_coarse_512", "paper_smooth_medium")
+#: Courant 2, at 512 and Courant 1, at 1024 and Courant 0.5 (sample interval and solver step halved
+#: twice), and the medium verdict run
+STEP_STUDY = ("paper_smooth_coarse", "paper_smooth_coarse_512", "paper_smooth_coarse_1024")
+SMOOTH_RUNS = (*STEP_STUDY, "paper_smooth_medium")
 
 
 def _changes(new: dict, old: dict, keys=("mean_thrust_n", "peak_vertical_n")) -> dict:
@@ -376,9 +379,9 @@ def write_smooth(results: dict):
             if name in linear:
                 run["change_from_linear"] = {**_changes(run, linear[name]),
                                              "thrust_gain": run["thrust_gain"] / linear[name]["thrust_gain"] - 1}
-    if {"paper_smooth_coarse", "paper_smooth_coarse_512"} <= set(out["runs"]):
-        a, b = out["runs"]["paper_smooth_coarse"], out["runs"]["paper_smooth_coarse_512"]
-        out["peak_change"]["cfd"] = _changes(b, a)
+    for key, (a, b) in (("cfd", STEP_STUDY[:2]), ("cfd_1024", STEP_STUDY[1:])):   # each halving
+        if {a, b} <= set(out["runs"]):
+            out["peak_change"][key] = _changes(out["runs"][b], out["runs"][a])
     for model in models.fast_models(two_dimensional=True):
         r = {steps: run_case(paper(ramp="smooth", steps=steps), model) for steps in (256, 512)}
         out["fast_models"][model] = {steps: {foil: {k: m[k] for k in ("peak_vertical_n", "mean_thrust_n")}
