@@ -8,7 +8,7 @@ CPU time. Run the timed parts on an otherwise idle machine: ranks that share cor
 processes wait for a scheduler slice at every reduction, and a loaded machine's wall time says
 little (its CPU times still compare).
 
-    python benchmarks/bench_cfd.py [--stretch 0.25] [--coarse-wall]
+    python benchmarks/bench_cfd.py [--stretch 0.25] [--coarse-wall [--courant 2]]
 """
 
 from __future__ import annotations
@@ -25,7 +25,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "docs"))
 
-from cfd_runs import LEVELS, finished, paper, plan  # noqa: E402
+from cfd_runs import DATA, LEVELS, finished, paper, plan  # noqa: E402
 
 from flapfoil.case import derive, setup_of  # noqa: E402
 from flapfoil.cfd import job as jobs  # noqa: E402
@@ -93,26 +93,34 @@ def mpi_speedup(stretch: float):
           f"2 ranks {times[2]:.1f} s, speed-up {times[1] / times[2]:.2f}x")
 
 
-def coarse_wall():
-    """`flapfoil run`'s path on the coarse paper's case (1 + 1 cycles) from an empty cache."""
+def coarse_wall(courant: float = 2.0):
+    """`flapfoil run`'s path on the coarse paper's case (1 + 1 cycles) from an empty cache, at
+    `max_courant`; its means against the stored run at the default Courant 2 (cfd_verdict.json's
+    coarse level: the same case, linear ramps)."""
     with tempfile.TemporaryDirectory() as tmp:
         os.environ["FLAPFOIL_CACHE_DIR"] = tmp
-        case = paper("coarse", cycles=1)
+        case = paper("coarse", cycles=1, courant=courant)
         start = time.perf_counter()
         result = run_case(case, "cfd")
         wall = time.perf_counter() - start
         cost = {foil: _cpu(folder / "log.pimpleFoam") for foil, folder in _folders(case).items()}
-    print(f"coarse paper's case, 1 + 1 cycles, both foils ({cfd.concurrent_runs(None)} runs at once): "
-          f"{wall / 60:.1f} min wall, thrust gain {result.thrust_gain:.4f}; " +
-          ", ".join(f"{foil} {steps} steps, {cpu / 60:.1f} CPU min" for foil, (cpu, steps) in cost.items()))
+    stored = json.loads((DATA / "cfd_verdict.json").read_text())["mesh_study"]["levels"]["coarse"]
+    change = ", ".join(f"{foil} {result.metrics[foil]['mean_thrust_n'] / stored[foil]['mean_thrust_n'] - 1:+.3%}"
+                       for foil in FOILS)
+    print(f"coarse paper's case, Courant {courant:g}, 1 + 1 cycles, both foils ({cfd.concurrent_runs(None)} runs at "
+          f"once): {wall / 60:.1f} min wall, thrust gain {result.thrust_gain:.4f}; " +
+          ", ".join(f"{foil} {steps} steps, {cpu / 60:.1f} CPU min" for foil, (cpu, steps) in cost.items()) +
+          f"; mean thrust against the stored Courant-2 run: {change}, gain "
+          f"{result.thrust_gain / stored['thrust_gain'] - 1:+.3%}")
 
 
 if __name__ == "__main__":
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--stretch", type=float, default=0.25, help="simulated seconds of the MPI comparison")
     parser.add_argument("--coarse-wall", action="store_true", help="also time the coarse paper's case (~15 min)")
+    parser.add_argument("--courant", type=float, default=2.0, help="max_courant of the timed coarse case")
     args = parser.parse_args()
     per_level()
     mpi_speedup(args.stretch)
     if args.coarse_wall:
-        coarse_wall()
+        coarse_wall(args.courant)
