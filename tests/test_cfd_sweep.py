@@ -215,8 +215,6 @@ def test_a_dead_owner_leaves_no_lock_and_its_solver_is_ended(tmp_path):
     import socket
     import sys
 
-    from flapfoil.cfd import solve
-
     case = tmp_path / "case"
     case.mkdir()
     lock = case.with_suffix(".lock")
