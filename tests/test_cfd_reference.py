@@ -76,9 +76,26 @@ def test_validate_against_cfd_tabulates_the_fast_models_errors(tmp_path):
     assert code == 0, err
     report = (tmp_path / "report_cfd.md").read_text()
     assert report.count("| quasi-steady |") == 1 + len(ROWS)            # the rms row + one per point
-    # the CFD's own rms C_T over both foils, as printed for scale
-    cfd_rms = math.sqrt(sum(r[f"{f}_thrust_coefficient"] ** 2 for r in ROWS for f in reference.FOILS) / (2 * len(ROWS)))
-    assert f"{cfd_rms:.3f}" in out
+    # the CFD's own rms C_T over both foils and the set's (coarse) points, as printed for scale
+    coarse = [r for r in ROWS if r["mesh"] == "coarse"]
+    cfd_rms = math.sqrt(sum(r[f"{f}_thrust_coefficient"] ** 2 for r in coarse for f in reference.FOILS) / (2 * len(coarse)))
+    assert f"{cfd_rms:.3f}" in out and f"({len(coarse)} points, coarse mesh" in out.replace("\n", " ")
+
+
+def test_the_mesh_error_compares_each_rerun_point_with_its_coarse_row():
+    """A point on both meshes gives coarse / medium - 1 of each foil's C_T and of the gain; the
+    gain's change follows from the two thrusts' (the gain is their ratio)."""
+    from flapfoil.validation import cfd
+
+    coarse = next(r for r in ROWS if r["point"] == "lhs05" and r["mesh"] == "coarse")
+    medium = {**coarse, "mesh": "medium", "symmetric_thrust_coefficient": coarse["symmetric_thrust_coefficient"] / 1.02,
+              "morphing_thrust_coefficient": coarse["morphing_thrust_coefficient"] / 0.97,
+              "thrust_gain": coarse["thrust_gain"] * 1.02 / 0.97}
+    (c,) = cfd.mesh_changes([coarse, medium, {**coarse, "point": "lhs06"}])
+    assert c["symmetric_thrust_coefficient"] == pytest.approx(0.02)
+    assert c["morphing_thrust_coefficient"] == pytest.approx(-0.03)
+    assert 1 + c["thrust_gain"] == pytest.approx(0.97 / 1.02)
+    assert cfd.mesh_error([c])["thrust_coefficient"] == pytest.approx(math.sqrt((0.02**2 + 0.03**2) / 2))
 
 
 @pytest.mark.parametrize("args,field", [(["--against", "xfoil"], "--against"),

@@ -83,9 +83,10 @@ def against_cfd(names: list[str], out: Path | None):
     with Progress(transient=True) as bar:
         task = bar.add_task("fast models vs cfd", total=len(rows) * len(names))
         entries = cfd.compare(rows, names, progress=lambda: bar.advance(task))
-    errors = cfd.errors(entries)
-    table = Table(title=f"fast models against the CFD reference set ({len(rows)} points, both foils); "
-                        "rms error (mean model / cfd)")
+    errors = cfd.errors([e for e in entries if e["mesh"] == cfd.SET_MESH])
+    n_set = sum(r["mesh"] == cfd.SET_MESH for r in rows)
+    table = Table(title=f"fast models against the CFD reference set ({n_set} points, {cfd.SET_MESH} mesh, both "
+                        "foils); rms error (mean model / cfd)")
     for column in ("model", "C_T", "efficiency", "thrust gain", "peak vertical [N]"):
         table.add_column(column, justify="left" if column == "model" else "right", no_wrap=column == "model")
     first = next(iter(errors.values()))
@@ -93,6 +94,12 @@ def against_cfd(names: list[str], out: Path | None):
     for name, e in errors.items():
         table.add_row(name, *(f"{e[k + '_rms_error']:.3f} ({e[k + '_mean_ratio']:.2f})" for k in cfd.KEYS))
     Console().print(table)
+    changes = cfd.mesh_changes(rows)
+    if changes:
+        e = cfd.mesh_error(changes)
+        typer.echo(f"mesh error ({len(changes)} points rerun on the medium mesh), rms of coarse / medium - 1: "
+                   f"C_T {100 * e['thrust_coefficient']:.1f} %, thrust gain {100 * e['thrust_gain']:.1f} %, "
+                   f"peak vertical force {100 * e['peak_vertical_n']:.1f} %")
     if out is not None:
         folder = out_dir(out)
         write_atomic(folder / "report_cfd.md", cfd.report(rows, entries, errors))

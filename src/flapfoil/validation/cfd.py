@@ -1,6 +1,7 @@
 """The fast models against the CFD reference set (cfd.reference, data/cfd_reference.csv): each
 model on every reference point with the same motion and finite-rate camber schedule, its C_T,
-efficiency, thrust gain and peak vertical force against the CFD's, and the rms errors per model."""
+efficiency, thrust gain and peak vertical force against the CFD's, and the rms errors per model
+over the set's mesh level (coarse); the points rerun on the medium mesh give the set's mesh error."""
 
 from __future__ import annotations
 
@@ -55,11 +56,56 @@ def errors(entries: list[dict]) -> dict[str, dict[str, float]]:
     return table
 
 
+SET_MESH = "coarse"
+MESH_KEYS = ("thrust_coefficient", "peak_vertical_n")
+
+
+def mesh_changes(rows: list[dict]) -> list[dict]:
+    """The points stored on the medium mesh as well as on the set's: the coarse / medium - 1 of each
+    foil's C_T and peak vertical force and of the gain (the set's mesh error, measured where it
+    was rerun)."""
+    coarse = {r["point"]: r for r in rows if r["mesh"] == SET_MESH}
+    out = []
+    for m in (r for r in rows if r["mesh"] == "medium" and r["point"] in coarse):
+        c = coarse[m["point"]]
+        change = {f"{f}_{k}": c[f"{f}_{k}"] / m[f"{f}_{k}"] - 1 for f in FOILS for k in MESH_KEYS}
+        out.append({"point": m["point"], "coarse": c, "medium": m, "thrust_gain": c["thrust_gain"] / m["thrust_gain"] - 1,
+                    **change})
+    return out
+
+
+def mesh_error(changes: list[dict]) -> dict[str, float]:
+    """rms over the rerun points (both foils) of each change in `mesh_changes`."""
+    rms = lambda xs: math.sqrt(sum(x * x for x in xs) / len(xs))  # noqa: E731
+    out = {k: rms([c[f"{f}_{k}"] for c in changes for f in FOILS]) for k in MESH_KEYS}
+    out["thrust_gain"] = rms([c["thrust_gain"] for c in changes])
+    return out
+
+
+def _mesh_lines(changes: list[dict]) -> list[str]:
+    if not changes:
+        return []
+    e = mesh_error(changes)
+    lines = ["", f"## Mesh error: {len(changes)} points rerun on the medium mesh", "",
+             f"rms of coarse / medium - 1: C_T {100 * e['thrust_coefficient']:.1f} %, thrust gain "
+             f"{100 * e['thrust_gain']:.1f} %, peak vertical force {100 * e['peak_vertical_n']:.1f} % (both foils).", "",
+             "| point | C_T sym, coarse / medium | C_T morph, coarse / medium | gain, coarse / medium "
+             "| peak vertical sym, N | peak vertical morph, N |", "|---|---|---|---|---|---|"]
+    for c in changes:
+        cell = lambda k: (f"{c['coarse'][k]:.3f} / {c['medium'][k]:.3f} "  # noqa: E731
+                          f"({100 * (c['coarse'][k] / c['medium'][k] - 1):+.1f} %)")
+        lines.append(f"| {c['point']} | {cell('symmetric_thrust_coefficient')} | {cell('morphing_thrust_coefficient')} "
+                     f"| {cell('thrust_gain')} | {cell('symmetric_peak_vertical_n')} | {cell('morphing_peak_vertical_n')} |")
+    return lines
+
+
 def report(rows: list[dict], entries: list[dict], table: dict) -> str:
-    """Markdown: the rms errors per model, then every point's values (CFD and each model)."""
+    """Markdown: the rms errors per model over the set's mesh level, every point's values (CFD and
+    each model; medium-mesh rows marked), then the mesh error where points were rerun."""
+    n_set = sum(r["mesh"] == SET_MESH for r in rows)
     lines = ["# Fast models against the CFD reference set", "",
-             f"{len(rows)} OpenFOAM points (data/cfd_reference.csv), both foils; fast models on NeuralFoil polars",
-             "with the same finite-rate camber schedule.", "",
+             f"{n_set} OpenFOAM points on the {SET_MESH} mesh (data/cfd_reference.csv), both foils; fast models on "
+             "NeuralFoil polars", "with the same finite-rate camber schedule; rms errors over those points.", "",
              "| model | C_T rms error (model / cfd) | efficiency rms error (model / cfd) | "
              "thrust gain rms error (model / cfd) | peak vertical force rms error, N (model / cfd) |",
              "|---|---|---|---|---|"]
@@ -71,8 +117,9 @@ def report(rows: list[dict], entries: list[dict], table: dict) -> str:
               "| peak vertical sym, N (cfd) | peak vertical morph, N (cfd) |", "|---|---|---|---|---|---|---|---|---|"]
     for e in entries:
         cell = lambda k: f"{e[k]:.3f} ({e['cfd_' + k]:.3f})"  # noqa: E731
-        lines.append(f"| {e['point']} | {e['model']} | {cell('symmetric_thrust_coefficient')} | "
+        point = e["point"] if e["mesh"] == SET_MESH else f"{e['point']} ({e['mesh']})"
+        lines.append(f"| {point} | {e['model']} | {cell('symmetric_thrust_coefficient')} | "
                      f"{cell('morphing_thrust_coefficient')} | {cell('symmetric_efficiency')} | "
                      f"{cell('morphing_efficiency')} | {cell('thrust_gain')} | {cell('symmetric_peak_vertical_n')} | "
                      f"{cell('morphing_peak_vertical_n')} |")
-    return "\n".join(lines) + "\n"
+    return "\n".join(lines + _mesh_lines(mesh_changes(rows))) + "\n"
