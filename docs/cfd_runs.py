@@ -178,7 +178,9 @@ def plan() -> dict:
     # peak forces' convergence (sample interval and solver step halved)
     runs.update({"paper_smooth_coarse": (paper("coarse", cycles=1, ramp="smooth"), FOILS),
                  "paper_smooth_coarse_512": (paper("coarse", courant=1.0, cycles=1, ramp="smooth", steps=512), FOILS),
-                 "paper_smooth_coarse_1024": (paper("coarse", courant=0.5, cycles=1, ramp="smooth", steps=1024), FOILS),
+                 # the third level for the morphing foil only: the rigid one's peak moved -0.02 % at the first halving
+                 "paper_smooth_coarse_1024": (paper("coarse", courant=0.5, cycles=1, ramp="smooth", steps=1024),
+                                              ("morphing",)),
                  "paper_smooth_medium": (paper("medium", ramp="smooth"), FOILS)})
     # the design-space sample, rigid foils first (their case files do not depend on the camber schedule),
     # then three of its points on the medium mesh (the mesh error of the whole set)
@@ -354,14 +356,15 @@ def write_verdict(results: dict):
 
 #: the smooth-ramp study (cfd_smooth_ramp.json): the coarse paper's case at 256 samples a cycle and
 #: Courant 2, at 512 and Courant 1, at 1024 and Courant 0.5 (sample interval and solver step halved
-#: twice), and the medium verdict run
+#: twice; the last the morphing foil only), and the medium verdict run
 STEP_STUDY = ("paper_smooth_coarse", "paper_smooth_coarse_512", "paper_smooth_coarse_1024")
 SMOOTH_RUNS = (*STEP_STUDY, "paper_smooth_medium")
 
 
 def _changes(new: dict, old: dict, keys=("mean_thrust_n", "peak_vertical_n")) -> dict:
-    """{foil_key: new / old - 1} of per-foil metrics (foil -> key -> value)."""
-    return {f"{foil}_{k}": new[foil][k] / old[foil][k] - 1 for foil in FOILS for k in keys}
+    """{foil_key: new / old - 1} of per-foil metrics (foil -> key -> value), for the foils in both."""
+    return {f"{foil}_{k}": new[foil][k] / old[foil][k] - 1 for foil in FOILS if foil in new and foil in old
+            for k in keys}
 
 
 def write_smooth(results: dict):
