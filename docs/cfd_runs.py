@@ -411,6 +411,11 @@ def write_reference(results: dict):
                 old = rows.get((new["point"], new["mesh"]), {})
                 rows[(new["point"], new["mesh"])] = {"versions": old.get("versions", versions),
                                                      "date": old.get("date", time.strftime("%Y-%m-%d")), **new}
+    # the paper's point on the medium mesh: the verdict's first measured cycle (1 + 1 cycles, as the set's rows)
+    medium = json.loads((DATA / "cfd_verdict.json").read_text())["mesh_study"]["levels"].get("medium")
+    if medium and ("paper", "coarse") in rows:
+        rows[("paper", "medium")] = {**rows[("paper", "coarse")], "mesh": "medium", "thrust_gain": medium["thrust_gain"],
+                                     **{f"{f}_{m}": medium[f][m] for f in FOILS for m in reference.METRICS}}
     if not rows:
         return
     order = {p.name: i for i, p in enumerate(reference.points())}

@@ -51,11 +51,14 @@ def test_the_design_space_sample_is_a_latin_hypercube_of_reachable_motions():
         assert case.table("cfd").mesh == "coarse" and case.motion.phase_deg == 90.0
 
 
-def test_the_paper_point_is_the_mesh_studys_coarse_run():
+def test_the_paper_point_is_the_mesh_studys_coarse_and_medium_runs():
     verdict = json.loads(resources.files("flapfoil").joinpath("data/cfd_verdict.json").read_text())
-    paper = next(r for r in ROWS if r["point"] == "paper")
-    # the CSV keeps 6 significant digits
-    assert paper["thrust_gain"] == pytest.approx(verdict["mesh_study"]["levels"]["coarse"]["thrust_gain"], rel=1e-5)
+    # the CSV keeps 6 significant digits; the medium row is the verdict's first measured cycle
+    for mesh in ("coarse", "medium"):
+        row = next(r for r in ROWS if r["point"] == "paper" and r["mesh"] == mesh)
+        level = verdict["mesh_study"]["levels"][mesh]
+        assert row["thrust_gain"] == pytest.approx(level["thrust_gain"], rel=1e-5)
+        assert row["morphing_peak_vertical_n"] == pytest.approx(level["morphing"]["peak_vertical_n"], rel=1e-5)
 
 
 def test_the_smooth_ramp_removes_the_cfds_camber_impulse_and_keeps_the_means():
