@@ -33,8 +33,9 @@ FORMAT = 1
 #: length scale below a quarter of the box (7-10 points resolve no finer detail), none above two
 #: box widths (a correction is not trusted to carry further: the uncertainty grows outside)
 AMPLITUDE_BOUNDS, LENGTH_BOUNDS, NOISE_MAX = (1e-2, 1e2), (0.5, 4.0), 1.0
-#: the CFD's own ln-scatter, the noise floor: the coarse mesh's C_T is 1.4-1.5 % off the medium
-#: mesh's and 3 % off the fine one's (data/cfd_verdict.json, mesh study)
+#: the CFD's own ln-scatter, the noise floor: the coarse mesh's C_T is 1.4-2.8 % off the medium
+#: mesh's (the reference set's points on both meshes, 2.0 % rms) and 3 % off the fine one's
+#: (data/cfd_verdict.json, mesh study)
 CFD_NOISE = 0.02
 
 
