@@ -107,6 +107,24 @@ def test_motion_table_is_relative_to_the_first_pose():
     np.testing.assert_allclose(values[:, 2], [0.0, -10.0, -5.0])   # nose up is clockwise
 
 
+def test_the_wall_shape_table_has_knots_inside_the_camber_ramps_only():
+    """Every sample is a knot; inside the camber ramps (and nowhere else) knots come at least
+    every RAMP_KNOT_SPACING max_courant crossing_time, on a monotone interpolant that never
+    passes the end cambers; the rigid foil has no table."""
+    job = _job(QUICK)
+    t, delta, theta = jobs.wall_knots(job)
+    samples = job.dt * np.arange(len(job.t) + 1)
+    assert np.all(np.diff(t) > 0) and np.isin(samples, t).all()
+    np.testing.assert_array_equal(delta[np.isin(t, samples)], np.r_[job.delta, job.delta[:1]])
+    assert np.max(np.abs(delta)) <= 1.0
+    gaps = np.diff(t)
+    inside = np.repeat(np.diff(np.r_[job.delta, job.delta[:1]]) != 0, np.diff(np.searchsorted(t, samples)))
+    assert inside.any() and not inside.all()
+    assert np.max(gaps[inside]) <= jobs.RAMP_KNOT_SPACING * job.options.max_courant * job.crossing_time
+    np.testing.assert_allclose(gaps[~inside], job.dt)
+    assert not _job(QUICK, "symmetric").morphing
+
+
 def test_cache_key_follows_the_inputs_not_the_rank_count():
     base = _job(QUICK)
     assert jobs.key(base) == jobs.key(_job(QUICK, processes=4))
@@ -248,6 +266,22 @@ def _binned(force, col, start, stop, width):
     return results.averaged(centres, force[:, 0], force[:, col])
 
 
+def test_the_camber_ramp_moves_the_wall_smoothly(serial_run, tmp_path, monkeypatch):
+    """timeVaryingMappedFixedValue interpolates the wall's shape linearly in time, so its knots
+    inside a camber ramp come at a fraction of the solver's step (jobs.wall_knots) and the
+    morphing foil's forces converge with them: four times finer moves the vertical force by
+    under 15 % of its peak and the thrust by under 8 % (measured 9.6 % and 4.0 %, the steps
+    in between included). With knots at the samples alone the wall's velocity jumps at each and
+    the force is a train of impulses: 43 times the peak away."""
+    job, _, force = serial_run
+    monkeypatch.setattr(jobs, "RAMP_KNOT_SPACING", jobs.RAMP_KNOT_SPACING / 4)
+    finer = _short_run(job, tmp_path / "finer")
+    t = np.linspace(0.003, SHORT - 0.001, 500)
+    for col, tol in ((2, 0.15), (1, 0.08)):
+        coarse, fine = (np.interp(t, f[:, 0], f[:, col]) for f in (force, finer))
+        assert np.max(np.abs(coarse - fine)) < tol * np.max(np.abs(fine))
+
+
 @pytest.mark.alone
 @pytest.mark.xdist_group("cfd-long")   # on the worker of the longest CFD test, so it never waits for it
 def test_mpi_run_matches_the_serial_run(serial_run, tmp_path):
@@ -285,8 +319,7 @@ def test_the_frozen_motion_diffusivity_is_the_inverse_wall_distance_and_gives_th
     for col in (1, 2):
         read_once, again = (_binned(f, col, 0.001, stop, 0.001) for f in (force, recomputed))
         scale = np.max(np.abs(read_once))
-        # the impulse of a camber sample (the wall's velocity changes there) can move by a step into
-        # the next bin: each bin to the solver's step jitter (as for MPI and the restart), the mean to 1e-4
+        # each bin to the solver's step jitter (as for MPI and the restart), the mean to 1e-4
         np.testing.assert_allclose(again, read_once, atol=0.01 * scale)
         assert abs(np.mean(again) - np.mean(read_once)) < 1e-4 * scale
 

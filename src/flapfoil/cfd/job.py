@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import math
 import os
 from dataclasses import asdict, dataclass, replace
 from pathlib import Path
@@ -72,6 +73,21 @@ class Job:
         """World positions at the mesh's pose of the foil nodes at camber `delta`."""
         return mesh.place(to_body(surf.points(self.family, delta), self.chord, self.pivot), self.pose0)
 
+    @property
+    def crossing_time(self) -> float:
+        """Time the fastest wall point takes to cross the smallest wall cell (the leading edge's):
+        h_min / v_max, v_max the rigid motion's largest wall speed plus the camber's (its largest
+        rate times the largest shift of a wall node per unit camber): the scale of the
+        Courant-limited step (measured: the mean step is 0.28-0.34 max_courant times this on the
+        paper's case, coarse and medium, 0.09 in a fast camber ramp)."""
+        v_max = float(np.max(np.hypot(self.speed + np.abs(np.gradient(self.theta, self.t)) * self.chord,
+                                      np.gradient(self.h, self.t))))
+        if self.morphing:
+            surf = self.surface()
+            shift = np.max(np.linalg.norm(self.wall_points(surf, 1.0) - self.wall_points(surf, -1.0), axis=1)) / 2
+            v_max += float(np.max(np.abs(np.gradient(self.delta, self.t)))) * shift
+        return self.level.surface_le * self.chord / v_max
+
     def as_json(self) -> dict:
         """Everything `flapfoil cfd read` needs to turn the finished case into a History."""
         return {"schema": SCHEMA, "family": self.family.key, "chord": self.chord, "pivot": self.pivot,
@@ -86,17 +102,15 @@ def _periodic(x: np.ndarray, extra: int) -> np.ndarray:
     return np.concatenate([x, x[:extra]])
 
 
-def files(job: Job) -> dict[str, str]:
-    """Path (relative to the case) -> text of every file but the mesh."""
+def files(job: Job, wall: bool = True) -> dict[str, str]:
+    """Path (relative to the case) -> text of every file but the mesh (and, without `wall`, but
+    the morphing wall's shape table)."""
     o, morphing = job.options, job.morphing
     n = len(job.t)
     t_ext = job.dt * np.arange(n + 2)
-    h_min = job.level.surface_le * job.chord
-    v_max = float(np.max(np.hypot(job.speed + np.abs(np.gradient(job.theta, job.t)) * job.chord,
-                                  np.gradient(job.h, job.t))))
     out = {
         "system/controlDict": foamcase.control_dict(
-            job.end_time, o.max_courant, max_step=job.period / 400, first_step=0.05 * h_min / v_max,
+            job.end_time, o.max_courant, max_step=job.period / 400, first_step=0.05 * job.crossing_time,
             write_interval=job.period / 8, density=job.density,
             sample_interval=job.dt if morphing else None),
         "system/fvSchemes": foamcase.fv_schemes(),
@@ -110,27 +124,52 @@ def files(job: Job) -> dict[str, str]:
     }
     out.update({f"0/{k}": v for k, v in foamcase.initial_fields(
         job.speed, job.chord, job.viscosity, o.turbulence, morphing).items()})
-    if morphing:
+    if morphing and wall:
         out.update(_displacement_files(job))
     return out
 
 
+#: knot spacing of the wall's shape inside the camber ramps / (max_courant x crossing_time): about a
+#: sixth of the solver's step on the paper's case, a third in a fast ramp (docs/cfd.md).
+#: timeVaryingMappedFixedValue interpolates linearly in time: with knots at the samples alone the
+#: wall's velocity jumps at each sample of a ramp and the force is a train of impulses; knots as
+#: far apart as the solver's steps alias with them.
+RAMP_KNOT_SPACING = 1 / 24
+
+
+def wall_knots(job: Job) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Times, camber and pitch of the wall's shape table: every sample, plus, in every sample
+    interval where the camber changes, knots every RAMP_KNOT_SPACING max_courant crossing_time
+    (at most) on the samples' monotone cubic (PCHIP: no overshoot past the end cambers) and, for
+    the pitch that turns the displacement, on their cubic spline (the rigid motion's table is
+    splined too: tabulated6DoFMotion)."""
+    from scipy.interpolate import CubicSpline, PchipInterpolator
+
+    t = job.dt * np.arange(len(job.t) + 1)
+    delta, theta = _periodic(job.delta, 1), _periodic(job.theta, 1)
+    m = math.ceil(job.dt / (RAMP_KNOT_SPACING * job.options.max_courant * job.crossing_time))
+    ramps = np.flatnonzero(np.diff(delta) != 0)
+    times = np.sort(np.concatenate([t, (t[ramps, None] + job.dt * np.arange(1, m) / m).ravel()]))
+    at_sample = np.isin(times, t)
+    return (times, np.where(at_sample, np.interp(times, t, delta), PchipInterpolator(t, delta)(times)),
+            np.where(at_sample, np.interp(times, t, theta), CubicSpline(t, theta)(times)))
+
+
 def _displacement_files(job: Job) -> dict[str, str]:
-    """Displacement of the foil nodes from the mesh's camber at every sample (linear in time
-    between them). v1912's solidBodyDisplacementLaplacian adds it to the rigidly moved points,
-    in the world frame: so it is the body-frame change of shape turned by the pitch since the
-    mesh's pose (checked against moveDynamicMesh in the tests)."""
+    """Displacement of the foil nodes from the mesh's camber at every knot of `wall_knots`
+    (linear in time between them). v1912's solidBodyDisplacementLaplacian adds it to the rigidly
+    moved points, in the world frame: so it is the body-frame change of shape turned by the pitch
+    since the mesh's pose (checked against moveDynamicMesh in the tests)."""
     surf = job.surface()
     base = job.wall_points(surf, float(job.delta[0]))
-    delta, theta = _periodic(job.delta, 1), _periodic(job.theta, 1)
     folder = "constant/boundaryData/foil"
     out = {f"{folder}/points": foamcase.boundary_points(base, mesh.THICKNESS)}
-    for k in range(len(delta)):
-        moved = job.wall_points(surf, float(delta[k])) - base
-        turn = theta[k] - theta[0]
+    for time, delta, theta in zip(*wall_knots(job)):
+        moved = job.wall_points(surf, float(delta)) - base
+        turn = theta - job.theta[0]
         c, s = np.cos(turn), np.sin(turn)          # nose-up turn: clockwise
         moved = np.stack([c * moved[:, 0] + s * moved[:, 1], -s * moved[:, 0] + c * moved[:, 1]], axis=-1)
-        out[f"{folder}/{k * job.dt:.10g}/pointDisplacement"] = foamcase.boundary_displacement(moved)
+        out[f"{folder}/{time:.10g}/pointDisplacement"] = foamcase.boundary_displacement(moved)
     return out
 
 
@@ -147,10 +186,14 @@ def key(job: Job) -> str:
     meta = job.as_json()
     meta["options"] = {k: v for k, v in meta["options"].items() if k not in RESULT_NEUTRAL}
     h.update(json.dumps(meta, sort_keys=True).encode())
-    for name, text in sorted(files(job).items()):
+    for name, text in sorted(files(job, wall=False).items()):
         if name not in ("system/decomposeParDict", "flapfoil.json"):
             h.update(name.encode())
             h.update(text.encode())
+    if job.morphing:        # the wall's shape table is a function of the surface and its knots
+        h.update(b"wall knots")
+        for a in wall_knots(job):
+            h.update(np.ascontiguousarray(a, dtype=float).tobytes())
     return h.hexdigest()[:24]
 
 
