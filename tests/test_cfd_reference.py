@@ -63,7 +63,7 @@ def test_the_paper_point_is_the_mesh_studys_coarse_and_medium_runs():
 
 def test_the_smooth_ramp_removes_the_cfds_camber_impulse_and_keeps_the_means():
     """The paper's case on smooth camber ramps (cfd_smooth_ramp.json) against the linear-ramp run of
-    the mesh study: the morphing foil's peak vertical force loses the ramp ends' impulse (646 -> 221
+    the mesh study: the morphing foil's peak vertical force loses the ramp ends' impulse (646 -> 216
     mN), its mean thrust and the gain move by less than 2 %, and the rigid foil, whose motion the
     ramp does not touch, by less than 0.1 %."""
     data = json.loads(resources.files("flapfoil").joinpath("data/cfd_smooth_ramp.json").read_text())
