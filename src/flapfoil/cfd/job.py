@@ -78,8 +78,8 @@ class Job:
         """Time the fastest wall point takes to cross the smallest wall cell (the leading edge's):
         h_min / v_max, v_max the rigid motion's largest wall speed plus the camber's (its largest
         rate times the largest shift of a wall node per unit camber): the scale of the
-        Courant-limited step (measured: the mean step is 0.28-0.34 max_courant times this on the
-        paper's case, coarse and medium, 0.09 in a fast camber ramp)."""
+        Courant-limited step (measured: the mean step is about 0.4 max_courant times this on the
+        paper's coarse case, 0.1 inside the tests' fast camber ramp)."""
         v_max = float(np.max(np.hypot(self.speed + np.abs(np.gradient(self.theta, self.t)) * self.chord,
                                       np.gradient(self.h, self.t))))
         if self.morphing:
