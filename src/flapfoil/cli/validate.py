@@ -96,10 +96,7 @@ def against_cfd(names: list[str], out: Path | None):
     Console().print(table)
     changes = cfd.mesh_changes(rows)
     if changes:
-        e = cfd.mesh_error(changes)
-        typer.echo(f"mesh error ({len(changes)} points rerun on the medium mesh), rms of coarse / medium - 1: "
-                   f"C_T {100 * e['thrust_coefficient']:.1f} %, thrust gain {100 * e['thrust_gain']:.1f} %, "
-                   f"peak vertical force {100 * e['peak_vertical_n']:.1f} %")
+        typer.echo(cfd.mesh_summary(changes))
     if out is not None:
         folder = out_dir(out)
         write_atomic(folder / "report_cfd.md", cfd.report(rows, entries, errors))

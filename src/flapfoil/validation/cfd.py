@@ -34,6 +34,10 @@ def compare(rows: list[dict], model_names: list[str], progress=None) -> list[dic
 KEYS = ("thrust_coefficient", "efficiency", "thrust_gain", "peak_vertical_n")
 
 
+def _rms(xs) -> float:
+    return math.sqrt(sum(x * x for x in xs) / len(xs)) if xs else float("nan")
+
+
 def errors(entries: list[dict]) -> dict[str, dict[str, float]]:
     """Per model, over the reference points: rms errors in C_T and efficiency (both foils) and
     in the thrust gain, absolute, next to the CFD's own rms values for scale, and the mean
@@ -41,7 +45,6 @@ def errors(entries: list[dict]) -> dict[str, dict[str, float]]:
     by_model: dict[str, list[dict]] = {}
     for e in entries:
         by_model.setdefault(e["model"], []).append(e)
-    rms = lambda xs: math.sqrt(sum(x * x for x in xs) / len(xs)) if xs else float("nan")  # noqa: E731
     table = {}
     for name, es in by_model.items():
         row = {}
@@ -49,8 +52,8 @@ def errors(entries: list[dict]) -> dict[str, dict[str, float]]:
             per_foil = key != "thrust_gain"
             pairs = ([(e[f"{f}_{key}"], e[f"cfd_{f}_{key}"]) for e in es for f in FOILS] if per_foil
                      else [(e[key], e[f"cfd_{key}"]) for e in es])
-            row[f"{key}_rms_error"] = rms([a - b for a, b in pairs])
-            row[f"{key}_cfd_rms"] = rms([b for _, b in pairs])
+            row[f"{key}_rms_error"] = _rms([a - b for a, b in pairs])
+            row[f"{key}_cfd_rms"] = _rms([b for _, b in pairs])
             row[f"{key}_mean_ratio"] = sum(a / b for a, b in pairs) / len(pairs)
         table[name] = row
     return table
@@ -76,24 +79,27 @@ def mesh_changes(rows: list[dict]) -> list[dict]:
 
 def mesh_error(changes: list[dict]) -> dict[str, float]:
     """rms over the rerun points (both foils) of each change in `mesh_changes`."""
-    rms = lambda xs: math.sqrt(sum(x * x for x in xs) / len(xs))  # noqa: E731
-    out = {k: rms([c[f"{f}_{k}"] for c in changes for f in FOILS]) for k in MESH_KEYS}
-    out["thrust_gain"] = rms([c["thrust_gain"] for c in changes])
+    out = {k: _rms([c[f"{f}_{k}"] for c in changes for f in FOILS]) for k in MESH_KEYS}
+    out["thrust_gain"] = _rms([c["thrust_gain"] for c in changes])
     return out
+
+
+def mesh_summary(changes: list[dict]) -> str:
+    """One line: the rms mesh error of `mesh_changes` (printed by the CLI, heading the report's table)."""
+    e = mesh_error(changes)
+    return (f"mesh error ({len(changes)} points rerun on the medium mesh), rms of coarse / medium - 1: "
+            f"C_T {100 * e['thrust_coefficient']:.1f} %, thrust gain {100 * e['thrust_gain']:.1f} %, "
+            f"peak vertical force {100 * e['peak_vertical_n']:.1f} % (both foils)")
 
 
 def _mesh_lines(changes: list[dict]) -> list[str]:
     if not changes:
         return []
-    e = mesh_error(changes)
-    lines = ["", f"## Mesh error: {len(changes)} points rerun on the medium mesh", "",
-             f"rms of coarse / medium - 1: C_T {100 * e['thrust_coefficient']:.1f} %, thrust gain "
-             f"{100 * e['thrust_gain']:.1f} %, peak vertical force {100 * e['peak_vertical_n']:.1f} % (both foils).", "",
+    lines = ["", f"## Mesh error: {len(changes)} points rerun on the medium mesh", "", mesh_summary(changes) + ".", "",
              "| point | C_T sym, coarse / medium | C_T morph, coarse / medium | gain, coarse / medium "
              "| peak vertical sym, N | peak vertical morph, N |", "|---|---|---|---|---|---|"]
     for c in changes:
-        cell = lambda k: (f"{c['coarse'][k]:.3f} / {c['medium'][k]:.3f} "  # noqa: E731
-                          f"({100 * (c['coarse'][k] / c['medium'][k] - 1):+.1f} %)")
+        cell = lambda k: f"{c['coarse'][k]:.3f} / {c['medium'][k]:.3f} ({100 * c[k]:+.1f} %)"  # noqa: E731
         lines.append(f"| {c['point']} | {cell('symmetric_thrust_coefficient')} | {cell('morphing_thrust_coefficient')} "
                      f"| {cell('thrust_gain')} | {cell('symmetric_peak_vertical_n')} | {cell('morphing_peak_vertical_n')} |")
     return lines
