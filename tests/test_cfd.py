@@ -122,7 +122,8 @@ def test_the_wall_shape_table_has_knots_inside_the_camber_ramps_only():
     assert inside.any() and not inside.all()
     assert np.max(gaps[inside]) <= jobs.RAMP_KNOT_SPACING * job.options.max_courant * job.crossing_time
     np.testing.assert_allclose(gaps[~inside], job.dt)
-    assert not _job(QUICK, "symmetric").morphing
+    rigid = _job(QUICK, "symmetric")
+    assert not rigid.morphing and not any(name.startswith("constant/boundaryData") for name in jobs.files(rigid))
 
 
 def test_cache_key_follows_the_inputs_not_the_rank_count():
