@@ -130,7 +130,7 @@ def files(job: Job, wall: bool = True) -> dict[str, str]:
 
 
 #: knot spacing of the wall's shape inside the camber ramps / (max_courant x crossing_time): about a
-#: sixth of the solver's step on the paper's case, a third in a fast ramp (docs/cfd.md).
+#: ninth of the mean solver step on the paper's case, a third of the step in the tests' fast ramp (docs/cfd.md).
 #: timeVaryingMappedFixedValue interpolates linearly in time: with knots at the samples alone the
 #: wall's velocity jumps at each sample of a ramp and the force is a train of impulses; knots as
 #: far apart as the solver's steps alias with them.
