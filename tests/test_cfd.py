@@ -314,15 +314,37 @@ def test_the_frozen_motion_diffusivity_is_the_inverse_wall_distance_and_gives_th
     frozen = f"file {foamcase.DIFFUSIVITY};"
     assert frozen in motion.read_text()
     motion.write_text(motion.read_text().replace(frozen, "inverseDistance 1(foil);"))
-    solve.march(per_step, 1, MPI_STRETCH, progress=False)
-    recomputed = results.table(per_step / "postProcessing" / "forces", "force.dat")
+    _assert_same_loads_over_the_stretch(force, per_step, mean_to=1e-4)
+
+
+def _assert_same_loads_over_the_stretch(force, folder, mean_to):
+    """March `folder` over MPI_STRETCH: its loads match `force` bin by bin to the solver's step
+    jitter (1 % of the peak, as for MPI and the restart), their means to `mean_to` of the peak."""
+    solve.march(folder, 1, MPI_STRETCH, progress=False)
+    other = results.table(folder / "postProcessing" / "forces", "force.dat")
     stop = MPI_STRETCH - 0.001
     for col in (1, 2):
-        read_once, again = (_binned(f, col, 0.001, stop, 0.001) for f in (force, recomputed))
-        scale = np.max(np.abs(read_once))
-        # each bin to the solver's step jitter (as for MPI and the restart), the mean to 1e-4
-        np.testing.assert_allclose(again, read_once, atol=0.01 * scale)
-        assert abs(np.mean(again) - np.mean(read_once)) < 1e-4 * scale
+        ours, theirs = (_binned(f, col, 0.001, stop, 0.001) for f in (force, other))
+        scale = np.max(np.abs(ours))
+        np.testing.assert_allclose(theirs, ours, atol=0.01 * scale)
+        assert abs(np.mean(theirs) - np.mean(ours)) < mean_to * scale
+
+
+def test_the_morphing_case_needs_no_flux_correction_after_the_mesh_moves(serial_run, tmp_path):
+    """A case is written without `correctPhi` (the pcorr solve after each mesh motion, a tenth of
+    a morphing step; foamcase.without_flux_correction): the pressure correctors make the flux
+    conservative on the moved mesh. With it, as the cache key's settings have it, the loads over
+    the first steps (impulsive start, inside the camber ramp) are the same: bins within 0.25 % of
+    the peak, means within 4e-4 (measured); on the paper's case the mean thrust moved by 2e-4 of
+    itself (docs/cfd.md)."""
+    job, folder, force = serial_run
+    assert "correctPhi no;" in (folder / "system" / "fvSolution").read_text()
+    corrected = tmp_path / "correctPhi"
+    jobs.write(job, corrected)
+    key_settings = foamcase.with_dic_smoother(jobs.files(job)["system/fvSolution"])
+    assert "correctPhi yes;" in key_settings and '"pcorr.*"' in key_settings
+    (corrected / "system" / "fvSolution").write_text(key_settings)
+    _assert_same_loads_over_the_stretch(force, corrected, mean_to=1e-3)
 
 
 def test_a_run_continues_from_its_last_written_time(serial_run):

@@ -65,9 +65,9 @@ wallDist { method meshWave; }""")
 
 
 def fv_solution(morphing: bool) -> str:
-    # pcorr (the flux made conservative after the mesh moves) starts from zero every step; three
-    # decades suffice, since the final pressure corrector enforces continuity to 1e-6 anyway
-    # (1e-5 took 70-230 GAMG sweeps a step, a third of the step's cost)
+    # the solver settings the cache key is made of; a case is written with the result-neutral
+    # edits below (with_dic_smoother, without_flux_correction: no pcorr solve, so its entry and
+    # correctPhi here are the key's, as first cached)
     mesh = ('"cellDisplacement.*" { solver GAMG; smoother GaussSeidel; tolerance 1e-7; relTol 0; }\n'
             '  "pcorr.*" { solver GAMG; smoother GaussSeidel; tolerance 1e-3; relTol 0; }'
             if morphing else "")
@@ -106,6 +106,19 @@ def with_dic_smoother(fv_solution_text: str) -> str:
     the solver tolerances, so, like `for_ranks`, it is applied where the case is written, outside
     the cache key (results cached before it stay valid)."""
     return _GAUSS_SEIDEL_PRESSURE.sub(r"\1 DIC;", fv_solution_text)
+
+
+_FLUX_CORRECTION = re.compile(r'^\s*"pcorr\.\*" \{[^}]*\}\n', re.M)
+
+
+def without_flux_correction(fv_solution_text: str) -> str:
+    """fvSolution without `correctPhi` (the pcorr solve that makes the flux conservative again
+    after the mesh moves, a tenth of a morphing step): the pressure correctors enforce continuity
+    on the moved mesh anyway (continuity errors below 4e-9). On the paper's morphing foil (coarse,
+    0 - 3.1 s, a whole camber ramp) the mean thrust moved by 2e-4 of itself, inside the time-step
+    error (5e-4) as the DIC smoother's 1e-4 is; so, like `with_dic_smoother`, it is applied where
+    the case is written, outside the cache key (docs/cfd.md, The morphing step)."""
+    return _FLUX_CORRECTION.sub("", fv_solution_text).replace("correctPhi yes;", "correctPhi no;")
 
 
 def decompose_dict(processes: int) -> str:

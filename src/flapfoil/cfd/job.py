@@ -207,7 +207,7 @@ def write(job: Job, case: Path) -> dict:
     case.mkdir(parents=True, exist_ok=True)
     for name, text in files(job).items():
         if name == "system/fvSolution":
-            text = foamcase.with_dic_smoother(text)
+            text = foamcase.with_dic_smoother(foamcase.without_flux_correction(text))
             text = foamcase.for_ranks(text) if job.options.processes > 1 else text
         path = case / name
         path.parent.mkdir(parents=True, exist_ok=True)
