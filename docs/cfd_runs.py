@@ -399,7 +399,7 @@ def _cells(result) -> int:
 
 def write_reference(results: dict):
     """Upsert the finished reference runs into cfd_reference.csv (by point and mesh): rows made
-    in earlier sessions stay, with their versions and date."""
+    in earlier sessions stay, with their versions and date, unless a run made again changed them."""
     path = DATA / "cfd_reference.csv"
     rows = {(r["point"], r["mesh"]): r for r in reference.load(path)} if path.exists() else {}
     versions = _versions()
@@ -409,8 +409,9 @@ def write_reference(results: dict):
             if result is not None:
                 new = reference.row(p, result)
                 old = rows.get((new["point"], new["mesh"]), {})
-                rows[(new["point"], new["mesh"])] = {"versions": old.get("versions", versions),
-                                                     "date": old.get("date", time.strftime("%Y-%m-%d")), **new}
+                same = all(_cell(old.get(k)) == _cell(v) for k, v in new.items())   # the cached run read again
+                rows[(new["point"], new["mesh"])] = {"versions": old["versions"] if same else versions,
+                                                     "date": old["date"] if same else time.strftime("%Y-%m-%d"), **new}
     # the paper's point on the medium mesh: the verdict's first measured cycle (1 + 1 cycles, as the set's rows)
     medium = json.loads((DATA / "cfd_verdict.json").read_text())["mesh_study"]["levels"].get("medium")
     if medium and ("paper", "coarse") in rows:
@@ -426,7 +427,12 @@ def write_reference(results: dict):
         writer = csv.DictWriter(fh, fieldnames=reference.COLUMNS)
         writer.writeheader()
         for key in sorted(rows, key=lambda k: (order.get(k[0], len(order)), LEVELS.index(k[1]))):
-            writer.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in rows[key].items()})
+            writer.writerow({k: _cell(v) for k, v in rows[key].items()})
+
+
+def _cell(value):
+    """A CSV cell as written (floats to 6 significant digits)."""
+    return f"{value:.6g}" if isinstance(value, float) else value
 
 
 def _versions() -> str:
