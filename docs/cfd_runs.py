@@ -248,6 +248,12 @@ def status():
     print(f"{len(missing)} still to run: python docs/cfd_runs.py run {' '.join(missing)}" if missing else "all finished")
     if any(name.startswith("reference_lhs") and not name.endswith("_medium") for name in missing):
         print("the sample's coarse points, through the sweep machinery: python docs/cfd_runs.py run sample")
+    unknotted = [f"reference_{r['point']}" + ("" if r["mesh"] == "coarse" else f"_{r['mesh']}")
+                 for r in reference.load(DATA / "cfd_reference.csv") if KNOTTED not in r["versions"]]
+    unknotted = [name for name in unknotted if name in plan()]     # the paper's medium row is the verdict's
+    if unknotted:
+        print(f"{len(unknotted)} stored rows made before the wall's knots (on smooth ramps their morphing foil's "
+              f"power, efficiency and peak 2-8 % off), to make again: python docs/cfd_runs.py run {' '.join(unknotted)}")
 
 
 
@@ -438,7 +444,14 @@ def _cell(value):
 def _versions() -> str:
     from flapfoil.cfd import mesh, openfoam
 
-    return f"flapfoil {flapfoil.__version__}; OpenFOAM {openfoam.version()}; gmsh {mesh.gmsh_module().__version__}"
+    return (f"flapfoil {flapfoil.__version__} ({KNOTTED}); OpenFOAM {openfoam.version()}; "
+            f"gmsh {mesh.gmsh_module().__version__}")
+
+
+#: in a row's `versions`: its morphing wall was knotted inside the camber ramps (cfd.job.wall_knots);
+#: rows made before moved it linearly between the samples: on smooth ramps that biased the morphing
+#: foil's power, efficiency and peak force by 2-8 % and its thrust by up to 0.5 % (docs/cfd.md)
+KNOTTED = "wall knotted in the ramps"
 
 
 def write_validation(results: dict):
