@@ -11,6 +11,8 @@ import re
 import shutil
 import subprocess
 import sys
+import time
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import numpy as np
@@ -360,6 +362,36 @@ def test_a_run_continues_from_its_last_written_time(serial_run):
     for col in (1, 2):
         first = _binned(force, col, 0.0625, SHORT, 0.002)
         np.testing.assert_allclose(_binned(merged, col, 0.0625, SHORT, 0.002), first,
+                                   atol=0.01 * np.max(np.abs(force[force[:, 0] > 0.02, col])))
+
+
+def test_a_serial_run_goes_on_in_parallel_on_the_cores_another_run_has_left(serial_run, tmp_path, monkeypatch):
+    """Once another run of this process has ended and a core is free, a serial run writes its
+    state on the stop signal, where the wall keeps its shape (after the first camber ramp), is
+    decomposed there (its mesh as moved: resumed from the mesh as made it would jump back to its
+    first pose) and goes on on 2 ranks to the end: the serial run's loads, bin by bin to 1 % of
+    the peak as for MPI and the restart, the switch included."""
+    job, _, force = serial_run
+    monkeypatch.setattr(solve, "WIDEN_AFTER_S", 0.0)
+    monkeypatch.setattr(solve, "_free_cores", lambda: 1)     # the suite's other worker may hold a core
+    other, widened = tmp_path / "other", tmp_path / "widened"
+    for folder in (other, widened):
+        jobs.write(job, folder)
+    with ThreadPoolExecutor(2) as pool:
+        run = pool.submit(solve.march, widened, 1, SHORT, False)
+        time.sleep(1.0)
+        pool.submit(solve.march, other, 1, 0.002, False).result()
+        run.result()
+    assert len(list(widened.glob("processor*"))) == 2
+    starts = sorted((p.name for p in (widened / "postProcessing" / "forces").iterdir()), key=float)
+    assert len(starts) == 2 and float(starts[1]) < SHORT               # the switch came part-way,
+    meta = json.loads((widened / "flapfoil.json").read_text())
+    assert solve._rigid(meta)(float(starts[1])) and not solve._rigid(meta)(0.01)   # past the ramp
+    merged = results.table(widened / "postProcessing" / "forces", "force.dat")
+    assert merged[-1, 0] == pytest.approx(SHORT, abs=0.01 * SHORT)
+    for col in (1, 2):
+        serial = _binned(force, col, 0.002, SHORT - 0.002, 0.002)
+        np.testing.assert_allclose(_binned(merged, col, 0.002, SHORT - 0.002, 0.002), serial,
                                    atol=0.01 * np.max(np.abs(force[force[:, 0] > 0.02, col])))
 
 

@@ -209,6 +209,8 @@ def write(job: Job, case: Path) -> dict:
         if name == "system/fvSolution":
             text = foamcase.with_dic_smoother(foamcase.without_flux_correction(text))
             text = foamcase.for_ranks(text) if job.options.processes > 1 else text
+        if name == "system/controlDict":
+            text = foamcase.with_stop_signal(text)
         path = case / name
         path.parent.mkdir(parents=True, exist_ok=True)
         path.write_text(text)

@@ -9,6 +9,13 @@ A run holds its case's lock (an exclusive `flock` on CASE.lock) from the cache l
 result. The kernel drops the lock with its holder, so a run whose process died (a killed Dask
 worker) leaves no stale lock; its solver outlives it until its next write to the dead process's
 pipe, and is ended by the run that takes the case over (CASE/solver.json names it).
+
+A serial run goes on in parallel on the cores that another run of this process has left (both
+foils of a case run at once, and the rigid one ends first): the solver writes its state and ends
+on a signal, the case is decomposed at that time, and the run resumes on the free cores
+(`_follow`, `_decompose`). It switches only while the wall keeps its shape (`_rigid`): a restart
+where the mesh deforms starts with old-old cell volumes it does not have. The loads change by the
+parallel solve's own reproducibility.
 """
 
 from __future__ import annotations
@@ -38,6 +45,9 @@ MESH_REPORT = "mesh.json"
 SOLVER = "solver.json"
 #: A time step below this fraction of the period means the solver has diverged.
 COLLAPSED_STEP = 1e-7
+#: A serial run takes cores that another run of this process has left only when the rest of it
+#: would take longer than this (wall s): the restart on more ranks costs seconds.
+WIDEN_AFTER_S = 120.0
 
 
 def cache_root() -> Path:
@@ -151,31 +161,77 @@ def solve(case: Path, processes: int, end_time: float, progress: bool | None = N
 
 def march(case: Path, processes: int, until: float, progress: bool | None = None, label: str = "cfd"):
     """Run pimpleFoam on a written case from its latest written time to `until` (s); `label`
-    names it on the progress display."""
+    names it on the progress display. A case decomposed before goes on with its own ranks; a
+    serial one may go on in parallel part-way (the module doc)."""
     case = case.resolve()          # the solver runs in the case (or below it) and is told its path
     control = case / "system" / "controlDict"
-    control.write_text(re.sub(r"endTime [^;]+;", f"endTime {until:.10g};", control.read_text(), count=1))
-    _restartable(case)
-    _drop_superseded_forces(case)
-    if processes > 1:
-        decomposed = len(list(case.glob("processor*")))
-        if decomposed and decomposed != processes:
-            raise SolverError(f"{case} was decomposed for {decomposed} MPI ranks; resume it with "
-                              f"cfd.processes = {decomposed}")
-        if not decomposed:
-            (case / "system" / "decomposeParDict").write_text(foamcase.decompose_dict(processes))
-            solution = case / "system" / "fvSolution"
-            solution.write_text(foamcase.for_ranks(solution.read_text()))
-            # -constant: constant/ fields too (the morphing foil's mesh-motion diffusivity)
-            openfoam.run(["decomposePar", "-force", "-constant"], case, "decomposePar")
-    cmd = openfoam.mpi_prefix(processes) + ["pimpleFoam"] + (["-parallel"] if processes > 1 else [])
-    # in parallel the mapped foil displacement is looked up relative to the working folder
-    # (../constant/boundaryData): start the solver one level below the case
-    cwd = case / "system" if processes > 1 else case
-    period = json.loads((case / "flapfoil.json").read_text())
-    period = period["t"][1] * period["steps_per_cycle"]
-    _follow(cmd + ["-case", str(case)], cwd, case / "log.pimpleFoam", until, period,
-            (sys.stderr.isatty() and not _quiet) if progress is None else progress, label)
+    control.write_text(foamcase.with_stop_signal(
+        re.sub(r"endTime [^;]+;", f"endTime {until:.10g};", control.read_text(), count=1)))
+    meta = json.loads((case / "flapfoil.json").read_text())
+    period = meta["t"][1] * meta["steps_per_cycle"]
+    show = (sys.stderr.isatty() and not _quiet) if progress is None else progress
+    ranks = _ranks(case) or processes
+    while True:
+        _restartable(case)
+        _drop_superseded_forces(case)
+        if ranks > 1 and not _ranks(case):
+            _decompose(case, ranks)
+        cmd = openfoam.mpi_prefix(ranks) + ["pimpleFoam"] + (["-parallel"] if ranks > 1 else [])
+        # in parallel the mapped foil displacement is looked up relative to the working folder
+        # (../constant/boundaryData): start the solver one level below the case
+        cwd = case / "system" if ranks > 1 else case
+        if not _follow(cmd + ["-case", str(case)], cwd, case / "log.pimpleFoam", until, period, show, label,
+                       widen=_rigid(meta) if ranks == 1 else None):
+            return
+        ranks = _free_cores() + 1
+
+
+def _rigid(meta: dict):
+    """Whether the wall keeps its shape around time t (s): the camber is the same at the samples
+    before and after t's sample interval (the shape table moves between samples)."""
+    import numpy as np
+
+    delta, dt = np.asarray(meta["delta"]), meta["t"][1]
+    return lambda t: bool(np.ptp(delta[(int(t / dt) + np.arange(-1, 3)) % len(delta)]) == 0)
+
+
+def _ranks(case: Path) -> int:
+    return len(list(case.glob("processor*")))
+
+
+def _decompose(case: Path, ranks: int):
+    """Split the case's latest written time over `ranks` MPI ranks, the mesh's points as moved
+    there included (decomposePar splits the mesh as made: a moving mesh resumed from it would jump
+    back to its first pose at the first step)."""
+    (case / "system" / "decomposeParDict").write_text(foamcase.decompose_dict(ranks))
+    solution = case / "system" / "fvSolution"
+    solution.write_text(foamcase.for_ranks(solution.read_text()))
+    # -constant: constant/ fields too (the morphing foil's mesh-motion diffusivity)
+    openfoam.run(["decomposePar", "-force", "-constant", "-latestTime"], case, "decomposePar")
+    latest = _latest_time_folder(case, "U")
+    moved = latest / "polyMesh" / "points"
+    if latest.name == "0" or not moved.exists():
+        return
+    points = foamcase.read_list(moved.read_text(), 3)
+    for rank in case.glob("processor*"):
+        index = foamcase.read_list((rank / "constant" / "polyMesh" / "pointProcAddressing").read_text(), 1)
+        folder = rank / latest.name / "polyMesh"
+        folder.mkdir(parents=True, exist_ok=True)
+        (folder / "points").write_text(foamcase.point_field(points[index.astype(int).ravel()], latest.name))
+
+
+def _free_cores() -> int:
+    """Cores of this machine that no OpenFOAM solver holds (Linux /proc: every rank is a process;
+    a stopped one holds none)."""
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
+    busy = 0
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            name, state = stat.read_text().rsplit(")", 1)
+        except (OSError, ValueError):
+            continue
+        busy += name.endswith("(pimpleFoam") and state.split()[0] not in "TtZX"
+    return max(0, cores - busy)
 
 
 _MAPPED_VALUE = re.compile(r"(foil\s*\{[^{}]*?value\s+)nonuniform\s+List<vector>\s*\d+\s*\([^;]*?\)\s*;", re.S)
@@ -225,9 +281,14 @@ _TIME = re.compile(r"^Time = ([0-9.eE+-]+)")
 _STEP = re.compile(r"^deltaT = ([0-9.eE+-]+)")
 
 
-def _follow(cmd: list[str], cwd: Path, log: Path, end_time: float, period: float, progress: bool, label: str):
+def _follow(cmd: list[str], cwd: Path, log: Path, end_time: float, period: float, progress: bool, label: str,
+            widen=None) -> bool:
     """Run the solver, following its log: a progress bar of simulated time; divergence (a
-    collapsing time step, a non-zero exit) is a SolverError with the last log lines."""
+    collapsing time step, a non-zero exit) is a SolverError with the last log lines. With
+    `widen` (a test of the simulated time: may the run switch then), once another run of this
+    process has ended, a core is free and the rest would take longer than WIDEN_AFTER_S, the
+    solver is told to write and end: True when it ended so, before `end_time`."""
+    global _ended
     with _DISPLAY.task(label, end_time, progress) as update, open(log, "a") as fh:
         with _RUNNING_LOCK:
             if getattr(_BEGUN, "stops", _stops) != _stops:
@@ -235,8 +296,10 @@ def _follow(cmd: list[str], cwd: Path, log: Path, end_time: float, period: float
             proc = subprocess.Popen(cmd, cwd=cwd, env=openfoam.environment(), stdout=subprocess.PIPE,
                                     stderr=subprocess.STDOUT, text=True, bufsize=1)
             _RUNNING.add(proc)
+            ended_before = _ended
         record = log.parent / SOLVER
         record.write_text(json.dumps({"host": socket.gethostname(), "pid": proc.pid}))
+        start, first, checked, told, now = time.monotonic(), None, 0.0, False, None
         try:
             for line in proc.stdout:
                 fh.write(line)
@@ -246,9 +309,18 @@ def _follow(cmd: list[str], cwd: Path, log: Path, end_time: float, period: float
                     proc.wait()
                     raise SolverError(f"pimpleFoam diverged (time step {float(step.group(1)):.3g} s) in "
                                       f"{log.parent}:\n{openfoam.tail(log)}")
-                now = _TIME.match(line)
-                if now:
-                    update(float(now.group(1)))
+                match = _TIME.match(line)
+                if match:
+                    now = float(match.group(1))
+                    first = now if first is None else first
+                    update(now)
+                    wall = time.monotonic() - start
+                    if widen and not told and wall - checked > 1.0 and _ended != ended_before and now > first:
+                        checked = wall
+                        if (wall * (end_time - now) / (now - first) > WIDEN_AFTER_S and widen(now)
+                                and _free_cores() > 0):
+                            proc.send_signal(foamcase.STOP_SIGNAL)
+                            told = True
         except BaseException:
             if proc.poll() is None:
                 proc.terminate()
@@ -259,13 +331,16 @@ def _follow(cmd: list[str], cwd: Path, log: Path, end_time: float, period: float
             record.unlink(missing_ok=True)
             with _RUNNING_LOCK:
                 _RUNNING.discard(proc)
+                _ended += 1
     if code != 0:
         raise SolverError(f"pimpleFoam failed (exit {code}); case kept in {log.parent}:\n{openfoam.tail(log)}")
+    return told and now is not None and now < end_time * (1 - 1e-9)
 
 
 _RUNNING: set[subprocess.Popen] = set()
 _RUNNING_LOCK = threading.Lock()
 _stops = 0                   # calls of stop() so far
+_ended = 0                   # solvers of this process ended so far
 _quiet = 0                   # quiet() contexts open
 _BEGUN = threading.local()   # .stops: the count when this thread's run began (run())
 
