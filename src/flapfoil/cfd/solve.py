@@ -183,7 +183,7 @@ def march(case: Path, processes: int, until: float, progress: bool | None = None
         if not _follow(cmd + ["-case", str(case)], cwd, case / "log.pimpleFoam", until, period, show, label,
                        widen=_rigid(meta) if ranks == 1 else None):
             return
-        ranks = _free_cores() + 1
+        ranks = max(2, _free_cores())     # its own core, now free, and the one its sibling left
 
 
 def _rigid(meta: dict):
