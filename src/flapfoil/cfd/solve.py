@@ -35,6 +35,8 @@ from contextlib import contextmanager
 from dataclasses import replace
 from pathlib import Path
 
+import numpy as np
+
 from . import foamcase, openfoam, results
 from . import job as jobs
 from .openfoam import SolverError
@@ -189,8 +191,6 @@ def march(case: Path, processes: int, until: float, progress: bool | None = None
 def _rigid(meta: dict):
     """Whether the wall keeps its shape around time t (s): the camber is the same at the samples
     before and after t's sample interval (the shape table moves between samples)."""
-    import numpy as np
-
     delta, dt = np.asarray(meta["delta"]), meta["t"][1]
     return lambda t: bool(np.ptp(delta[(int(t / dt) + np.arange(-1, 3)) % len(delta)]) == 0)
 
