@@ -365,12 +365,17 @@ def test_a_run_continues_from_its_last_written_time(serial_run):
                                    atol=0.01 * np.max(np.abs(force[force[:, 0] > 0.02, col])))
 
 
+def _written_times(folder: Path) -> dict[float, Path]:
+    return {float(p.name): p for p in folder.iterdir() if re.fullmatch(r"[0-9.eE+-]+", p.name)}
+
+
 def test_a_serial_run_goes_on_in_parallel_on_the_cores_another_run_has_left(serial_run, tmp_path, monkeypatch):
     """Once another run of this process has ended and a core is free, a serial run writes its
     state on the stop signal, where the wall keeps its shape (after the first camber ramp), is
     decomposed there (its mesh as moved: resumed from the mesh as made it would jump back to its
     first pose) and goes on on 2 ranks to the end: the serial run's loads, bin by bin to 1 % of
-    the peak as for MPI and the restart, the switch included."""
+    the peak as for MPI and the restart, the switch included. Interrupted there, it resumes on its
+    own ranks whatever the call asks for."""
     job, _, force = serial_run
     monkeypatch.setattr(solve, "WIDEN_AFTER_S", 0.0)
     monkeypatch.setattr(solve, "_free_cores", lambda: 1)     # the suite's other worker may hold a core
@@ -393,6 +398,21 @@ def test_a_serial_run_goes_on_in_parallel_on_the_cores_another_run_has_left(seri
         serial = _binned(force, col, 0.002, SHORT - 0.002, 0.002)
         np.testing.assert_allclose(_binned(merged, col, 0.002, SHORT - 0.002, 0.002), serial,
                                    atol=0.01 * np.max(np.abs(force[force[:, 0] > 0.02, col])))
+    # its state was last written at the switch (a restart's writes count from its own start), so
+    # its copy is the run interrupted on its 2 ranks: it resumes there on them, whatever the call
+    # asks for, and gives the 2-rank segment's loads again
+    again = tmp_path / "again"
+    shutil.copytree(widened, again)
+    assert max(_written_times(again / "processor0")) == float(starts[1])
+    logged = len((again / "log.pimpleFoam").read_text())
+    solve.march(again, 1, SHORT, progress=False)
+    assert "nProcs : 2" in (again / "log.pimpleFoam").read_text()[logged:]
+    first, second = (results.table(f / "postProcessing" / "forces", "force.dat") for f in (widened, again))
+    late = first[:, 0] > float(starts[1])
+    assert second[-1, 0] == pytest.approx(SHORT, abs=0.01 * SHORT)
+    for col in (1, 2):
+        np.testing.assert_allclose(np.interp(first[late, 0], second[:, 0], second[:, col]), first[late, col],
+                                   atol=SOLVER_REPRODUCIBILITY * np.max(np.abs(first[late, col])))
 
 
 def test_camber_power_is_the_pressure_work_of_the_morphing_wall(serial_run):
