@@ -8,13 +8,18 @@ CPU time. Run the timed parts on an otherwise idle machine: ranks that share cor
 processes wait for a scheduler slice at every reduction, and a loaded machine's wall time says
 little (its CPU times still compare).
 
-    python benchmarks/bench_cfd.py [--stretch 0.25] [--coarse-wall [--courant 2]]
+    python benchmarks/bench_cfd.py [--stretch 0.25] [--coarse-wall [--courant 2]] [--switch-ab N]
+
+--switch-ab N times the coarse case 2 N times, alternately with and without the morphing foil's
+switch to 2 ranks once the rigid one has ended (solve.WIDEN_AFTER_S), so that a machine whose
+speed drifts over the hour weighs on both alike.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import re
 import shutil
@@ -93,10 +98,13 @@ def mpi_speedup(stretch: float):
           f"2 ranks {times[2]:.1f} s, speed-up {times[1] / times[2]:.2f}x")
 
 
-def coarse_wall(courant: float = 2.0):
+def coarse_wall(courant: float = 2.0, widen: bool = True) -> float:
     """`flapfoil run`'s path on the coarse paper's case (1 + 1 cycles) from an empty cache, at
-    `max_courant`; its means against the stored run at the default Courant 2 (cfd_verdict.json's
-    coarse level: the same case, linear ramps)."""
+    `max_courant`, with or without the switch to 2 ranks; its means against the stored run at
+    the default Courant 2 (cfd_verdict.json's coarse level: the same case, linear ramps). Returns
+    the wall time, s."""
+    default = solve.WIDEN_AFTER_S
+    solve.WIDEN_AFTER_S = default if widen else math.inf
     with tempfile.TemporaryDirectory() as tmp:
         os.environ["FLAPFOIL_CACHE_DIR"] = tmp
         case = paper("coarse", cycles=1, courant=courant)
@@ -104,14 +112,27 @@ def coarse_wall(courant: float = 2.0):
         result = run_case(case, "cfd")
         wall = time.perf_counter() - start
         cost = {foil: _cpu(folder / "log.pimpleFoam") for foil, folder in _folders(case).items()}
+    solve.WIDEN_AFTER_S = default
     stored = json.loads((DATA / "cfd_verdict.json").read_text())["mesh_study"]["levels"]["coarse"]
     change = ", ".join(f"{foil} {result.metrics[foil]['mean_thrust_n'] / stored[foil]['mean_thrust_n'] - 1:+.3%}"
                        for foil in FOILS)
     print(f"coarse paper's case, Courant {courant:g}, 1 + 1 cycles, both foils ({cfd.concurrent_runs(None)} runs at "
-          f"once): {wall / 60:.1f} min wall, thrust gain {result.thrust_gain:.4f}; " +
+          f"once{'' if widen else ', no switch to 2 ranks'}): {wall / 60:.1f} min wall, thrust gain {result.thrust_gain:.4f}; " +
           ", ".join(f"{foil} {steps} steps, {cpu / 60:.1f} CPU min" for foil, (cpu, steps) in cost.items()) +
           f"; mean thrust against the stored Courant-2 run: {change}, gain "
-          f"{result.thrust_gain / stored['thrust_gain'] - 1:+.3%}")
+          f"{result.thrust_gain / stored['thrust_gain'] - 1:+.3%}", flush=True)
+    return wall
+
+
+def switch_ab(rounds: int, courant: float):
+    """The coarse case alternately with and without the switch to 2 ranks: wall time of each."""
+    walls = {True: [], False: []}
+    for i in range(2 * rounds):
+        widen = i % 2 == 0
+        walls[widen].append(coarse_wall(courant, widen))
+    print("switch to 2 ranks, interleaved: with " + ", ".join(f"{w / 60:.2f}" for w in walls[True]) +
+          " min, without " + ", ".join(f"{w / 60:.2f}" for w in walls[False]) +
+          f" min; mean saving {1 - sum(walls[True]) / sum(walls[False]):+.1%}")
 
 
 if __name__ == "__main__":
@@ -119,7 +140,12 @@ if __name__ == "__main__":
     parser.add_argument("--stretch", type=float, default=0.25, help="simulated seconds of the MPI comparison")
     parser.add_argument("--coarse-wall", action="store_true", help="also time the coarse paper's case (~15 min)")
     parser.add_argument("--courant", type=float, default=2.0, help="max_courant of the timed coarse case")
+    parser.add_argument("--switch-ab", type=int, default=0, metavar="N",
+                        help="only time the coarse case, N rounds with and without the switch to 2 ranks (~16 min a round)")
     args = parser.parse_args()
+    if args.switch_ab:
+        switch_ab(args.switch_ab, args.courant)
+        sys.exit()
     per_level()
     mpi_speedup(args.stretch)
     if args.coarse_wall:
