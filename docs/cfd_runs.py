@@ -189,6 +189,10 @@ def plan() -> dict:
     runs.update({name: (case, FOILS) for name, case in sample.items()})
     runs.update({f"reference_{name}_medium": (_one_rank(p.case("medium")), FOILS) for p in reference.sample()[0]
                  if (name := p.name) in MEDIUM_SAMPLE})
+    # a stored row's morphing foil alone, made again (rows made before the wall's knots: the rigid
+    # foil's wall has no knots, its stored values stand)
+    runs.update({f"{name}_morphing": (case, ("morphing",)) for name, (case, foils) in list(runs.items())
+                 if name.startswith("reference_") and foils == FOILS})
     runs.update({"paper_fine": (paper("fine", cycles=1), FOILS),
                  "paper_fine_symmetric": (paper("fine", cycles=1), SYMMETRIC),   # the same run's first foil
                  "paper_coarse_co1": (paper("coarse", courant=1.0, cycles=1), SYMMETRIC),
@@ -239,8 +243,10 @@ def status():
             stored |= set(json.loads((DATA / file).read_text())["runs"])
     missing = []
     for name, (case, foils) in plan().items():
+        if name.endswith("_morphing") and name.startswith("reference_") and name[:-len("_morphing")] not in stored:
+            continue                           # a remake of a stored row only; the point's own run makes it
         done = finished(case, foils)
-        kept = name in stored or (name.endswith("_symmetric") and name[:-len("_symmetric")] in stored)
+        kept = name in stored or any(name.endswith(f"_{foil}") and name[:-len(foil) - 1] in stored for foil in FOILS)
         print(f"{name:36s} {'finished' if done else 'stored' if kept else 'to run'}")
         missing += [] if done or kept else [name]
     for name, why in reference.sample()[1].items():
@@ -250,10 +256,11 @@ def status():
         print("the sample's coarse points, through the sweep machinery: python docs/cfd_runs.py run sample")
     unknotted = [f"reference_{r['point']}" + ("" if r["mesh"] == "coarse" else f"_{r['mesh']}")
                  for r in reference.load(DATA / "cfd_reference.csv") if KNOTTED not in r["versions"]]
-    unknotted = [name for name in unknotted if name in plan()]     # the paper's medium row is the verdict's
+    unknotted = [f"{name}_morphing" for name in unknotted if name in plan()]   # the paper's medium row is the verdict's
     if unknotted:
         print(f"{len(unknotted)} stored rows made before the wall's knots (on smooth ramps their morphing foil's "
-              f"power, efficiency and peak 2-8 % off), to make again: python docs/cfd_runs.py run {' '.join(unknotted)}")
+              f"power, efficiency and peak 2-8 % off), their morphing foil to make again (about 8 CPU min each): "
+              f"python docs/cfd_runs.py run {' '.join(unknotted)}")
 
 
 
@@ -411,9 +418,10 @@ def write_reference(results: dict):
     versions = _versions()
     for p in reference.points():
         for suffix in ("", "_medium"):
-            result = results.get(f"reference_{p.name}{suffix}")
-            if result is not None:
-                new = reference.row(p, result)
+            name = f"reference_{p.name}{suffix}"
+            result, stored = results.get(name), rows.get((p.name, "medium" if suffix else "coarse"))
+            if result is not None or (stored and f"{name}_morphing" in results):
+                new = reference.row(p, result) if result is not None else _with_morphing(stored, results[f"{name}_morphing"])
                 old = rows.get((new["point"], new["mesh"]), {})
                 same = all(_cell(old.get(k)) == _cell(v) for k, v in new.items())   # the cached run read again
                 rows[(new["point"], new["mesh"])] = {"versions": old["versions"] if same else versions,
@@ -434,6 +442,15 @@ def write_reference(results: dict):
         writer.writeheader()
         for key in sorted(rows, key=lambda k: (order.get(k[0], len(order)), LEVELS.index(k[1]))):
             writer.writerow({k: _cell(v) for k, v in rows[key].items()})
+
+
+def _with_morphing(stored: dict, result) -> dict:
+    """A stored row with its morphing foil's values (and the gain) from `result`, a run of that
+    foil alone."""
+    new = {k: v for k, v in stored.items() if k not in ("versions", "date")}
+    new.update({f"morphing_{m}": result.metrics["morphing"][m] for m in reference.METRICS})
+    new["thrust_gain"] = new["morphing_mean_thrust_n"] / new["symmetric_mean_thrust_n"]
+    return new
 
 
 def _cell(value):
