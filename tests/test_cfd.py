@@ -128,6 +128,16 @@ def test_the_wall_shape_table_has_knots_inside_the_camber_ramps_only():
     assert not rigid.morphing and not any(name.startswith("constant/boundaryData") for name in jobs.files(rigid))
 
 
+def test_written_states_are_whole_samples_that_divide_the_cycle():
+    """The solver writes every write_samples(n) History samples: a divisor of the n samples a
+    cycle (so the end of every run is a written time), an eighth of the cycle where n allows
+    (100 -> 10; a prime count: once a cycle)."""
+    assert jobs.write_samples(100) == 10 and jobs.write_samples(257) == 257
+    for n in range(8, 400):
+        q = jobs.write_samples(n)
+        assert n % q == 0 and (n % 8 or q == n // 8)
+
+
 def test_cache_key_follows_the_inputs_not_the_rank_count():
     base = _job(QUICK)
     assert jobs.key(base) == jobs.key(_job(QUICK, processes=4))
@@ -370,12 +380,13 @@ def _written_times(folder: Path) -> dict[float, Path]:
 
 
 def test_a_serial_run_goes_on_in_parallel_on_the_cores_another_run_has_left(serial_run, tmp_path, monkeypatch):
-    """Once another run of this process has ended and a core is free, a serial run writes its
-    state on the stop signal, where the wall keeps its shape (after the first camber ramp), is
+    """Once another run of this process has ended and a core is free, a serial run is ended just
+    after its next written state where the wall keeps its shape (after the first camber ramp), is
     decomposed there (its mesh as moved: resumed from the mesh as made it would jump back to its
     first pose) and goes on on 2 ranks to the end: the serial run's loads, bin by bin to 1 % of
-    the peak as for MPI and the restart, the switch included. Interrupted there, it resumes on its
-    own ranks whatever the call asks for."""
+    the peak as for MPI and the restart, the switch included. The switch is a sample time (else
+    the resumed run would sample the foil pressure off the History's grid and end short of its
+    last sample). Interrupted there, it resumes on its own ranks whatever the call asks for."""
     job, _, force = serial_run
     monkeypatch.setattr(solve, "WIDEN_AFTER_S", 0.0)
     monkeypatch.setattr(solve, "_free_cores", lambda: 1)     # the suite's other worker may hold a core
@@ -392,6 +403,7 @@ def test_a_serial_run_goes_on_in_parallel_on_the_cores_another_run_has_left(seri
     assert len(starts) == 2 and float(starts[1]) < SHORT               # the switch came part-way,
     meta = json.loads((widened / "flapfoil.json").read_text())
     assert solve._rigid(meta)(float(starts[1])) and not solve._rigid(meta)(0.01)   # past the ramp
+    assert float(starts[1]) / meta["t"][1] == pytest.approx(round(float(starts[1]) / meta["t"][1]), abs=1e-6)
     merged = results.table(widened / "postProcessing" / "forces", "force.dat")
     assert merged[-1, 0] == pytest.approx(SHORT, abs=0.01 * SHORT)
     for col in (1, 2):

@@ -13,7 +13,6 @@ Far field: `freestream` conditions at the absolute velocity (U, 0).
 from __future__ import annotations
 
 import re
-import signal
 
 import numpy as np
 
@@ -52,20 +51,6 @@ functions
   forces {{ type forces; libs ("libforces.so"); writeControl timeStep; writeInterval 1; log false;
     patches (foil); rho rhoInf; rhoInf {density:.10g}; CofR (0 0 0); }}{sample}
 }}""")
-
-
-#: The signal on which the solver writes its state and ends (v1912's `stopAtWriteNowSignal`).
-STOP_SIGNAL = signal.SIGUSR1
-
-
-def with_stop_signal(control_dict_text: str) -> str:
-    """controlDict with the solver told to write and end on STOP_SIGNAL. Like `for_ranks`, it
-    does not change a result, so it is applied where the case is written (and run: cases written
-    before), outside the cache key."""
-    if "stopAtWriteNowSignal" in control_dict_text:
-        return control_dict_text
-    return control_dict_text.replace("\nfunctions\n", f"\nOptimisationSwitches {{ stopAtWriteNowSignal "
-                                     f"{int(STOP_SIGNAL)}; }}\nfunctions\n", 1)
 
 
 def read_list(text: str, width: int) -> np.ndarray:

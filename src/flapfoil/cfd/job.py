@@ -102,6 +102,15 @@ def _periodic(x: np.ndarray, extra: int) -> np.ndarray:
     return np.concatenate([x, x[:extra]])
 
 
+def write_samples(steps_per_cycle: int) -> int:
+    """History samples between two written states: the divisor of a cycle's samples nearest an
+    eighth of it (in ratio). OpenFOAM counts its writes and its pressure samples from the time a run
+    starts at, so a run resumed from a written state then samples on the History's grid and
+    ends on its last sample."""
+    divisors = [q for q in range(1, steps_per_cycle + 1) if steps_per_cycle % q == 0]
+    return min(divisors, key=lambda q: abs(math.log(8 * q / steps_per_cycle)))
+
+
 def files(job: Job, wall: bool = True) -> dict[str, str]:
     """Path (relative to the case) -> text of every file but the mesh (and, without `wall`, but
     the morphing wall's shape table)."""
@@ -111,7 +120,7 @@ def files(job: Job, wall: bool = True) -> dict[str, str]:
     out = {
         "system/controlDict": foamcase.control_dict(
             job.end_time, o.max_courant, max_step=job.period / 400, first_step=0.05 * job.crossing_time,
-            write_interval=job.period / 8, density=job.density,
+            write_interval=job.dt * write_samples(job.steps_per_cycle), density=job.density,
             sample_interval=job.dt if morphing else None),
         "system/fvSchemes": foamcase.fv_schemes(),
         "system/fvSolution": foamcase.fv_solution(morphing),
@@ -209,8 +218,6 @@ def write(job: Job, case: Path) -> dict:
         if name == "system/fvSolution":
             text = foamcase.with_dic_smoother(foamcase.without_flux_correction(text))
             text = foamcase.for_ranks(text) if job.options.processes > 1 else text
-        if name == "system/controlDict":
-            text = foamcase.with_stop_signal(text)
         path = case / name
         path.parent.mkdir(parents=True, exist_ok=True)
         path.write_text(text)

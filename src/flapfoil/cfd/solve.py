@@ -11,17 +11,19 @@ worker) leaves no stale lock; its solver outlives it until its next write to the
 pipe, and is ended by the run that takes the case over (CASE/solver.json names it).
 
 A serial run goes on in parallel on the cores that another run of this process has left (both
-foils of a case run at once, and the rigid one ends first): the solver writes its state and ends
-on a signal, the case is decomposed at that time, and the run resumes on the free cores
-(`_follow`, `_decompose`). It switches only while the wall keeps its shape (`_rigid`): a restart
-where the mesh deforms starts with old-old cell volumes it does not have. The loads change by the
-parallel solve's own reproducibility.
+foils of a case run at once, and the rigid one ends first): the solver is ended just after its
+next written state, the case is decomposed at that time, and the run resumes on the free cores
+(`_follow`, `_decompose`). It switches only at a written time (a sample time, so that the resumed
+run samples on the History's grid and ends on its last sample: job.write_samples) and only while
+the wall keeps its shape (`_rigid`): a restart where the mesh deforms starts with old-old cell
+volumes it does not have. The loads change by the parallel solve's own reproducibility.
 """
 
 from __future__ import annotations
 
 import fcntl
 import json
+import math
 import os
 import re
 import shutil
@@ -167,8 +169,9 @@ def march(case: Path, processes: int, until: float, progress: bool | None = None
     serial one may go on in parallel part-way (the module doc)."""
     case = case.resolve()          # the solver runs in the case (or below it) and is told its path
     control = case / "system" / "controlDict"
-    control.write_text(foamcase.with_stop_signal(
-        re.sub(r"endTime [^;]+;", f"endTime {until:.10g};", control.read_text(), count=1)))
+    text = re.sub(r"endTime [^;]+;", f"endTime {until:.10g};", control.read_text(), count=1)
+    control.write_text(text)
+    interval = float(re.search(r"writeInterval ([^;]+);", text).group(1))   # the first: the state's
     meta = json.loads((case / "flapfoil.json").read_text())
     period = meta["t"][1] * meta["steps_per_cycle"]
     show = (sys.stderr.isatty() and not _quiet) if progress is None else progress
@@ -182,8 +185,11 @@ def march(case: Path, processes: int, until: float, progress: bool | None = None
         # in parallel the mapped foil displacement is looked up relative to the working folder
         # (../constant/boundaryData): start the solver one level below the case
         cwd = case / "system" if ranks > 1 else case
-        if not _follow(cmd + ["-case", str(case)], cwd, case / "log.pimpleFoam", until, period, show, label,
-                       widen=_rigid(meta) if ranks == 1 else None):
+        widen = None
+        if ranks == 1:                      # the solver's writes count from the time it starts at
+            latest = _latest_time_folder(case, "U")
+            widen = (_rigid(meta), _time_of(latest) if latest else 0.0, interval)
+        if not _follow(cmd + ["-case", str(case)], cwd, case / "log.pimpleFoam", until, period, show, label, widen):
             return
         ranks = max(2, _free_cores())     # its own core, now free, and the one its sibling left
 
@@ -285,9 +291,9 @@ def _follow(cmd: list[str], cwd: Path, log: Path, end_time: float, period: float
             widen=None) -> bool:
     """Run the solver, following its log: a progress bar of simulated time; divergence (a
     collapsing time step, a non-zero exit) is a SolverError with the last log lines. With
-    `widen` (a test of the simulated time: may the run switch then), once another run of this
-    process has ended, a core is free and the rest would take longer than WIDEN_AFTER_S, the
-    solver is told to write and end: True when it ended so, before `end_time`."""
+    `widen` = (rigid, start, interval): once another run of this process has ended, a core is
+    free and the rest would take longer than WIDEN_AFTER_S, the solver is ended just after its
+    next write (at start + k interval) where rigid(t) holds: True when it ended so."""
     global _ended
     with _DISPLAY.task(label, end_time, progress) as update, open(log, "a") as fh:
         with _RUNNING_LOCK:
@@ -299,7 +305,7 @@ def _follow(cmd: list[str], cwd: Path, log: Path, end_time: float, period: float
             ended_before = _ended
         record = log.parent / SOLVER
         record.write_text(json.dumps({"host": socket.gethostname(), "pid": proc.pid}))
-        start, first, checked, told, now = time.monotonic(), None, 0.0, False, None
+        start, first, checked, told, now, switch = time.monotonic(), None, 0.0, False, None, None
         try:
             for line in proc.stdout:
                 fh.write(line)
@@ -315,12 +321,16 @@ def _follow(cmd: list[str], cwd: Path, log: Path, end_time: float, period: float
                     first = now if first is None else first
                     update(now)
                     wall = time.monotonic() - start
-                    if widen and not told and wall - checked > 1.0 and _ended != ended_before and now > first:
+                    if switch is not None and not told and now > switch * (1 + 1e-9):   # written at switch
+                        proc.terminate()
+                        told = True
+                    elif widen and switch is None and wall - checked > 1.0 and _ended != ended_before and now > first:
                         checked = wall
-                        if (wall * (end_time - now) / (now - first) > WIDEN_AFTER_S and widen(now)
-                                and _free_cores() > 0):
-                            proc.send_signal(foamcase.STOP_SIGNAL)
-                            told = True
+                        rigid, began, interval = widen
+                        written = began + interval * (math.floor((now - began) / interval + 1e-9) + 1)
+                        if (wall * (end_time - now) / (now - first) > WIDEN_AFTER_S and written < end_time * (1 - 1e-9)
+                                and rigid(written) and _free_cores() > 0):
+                            switch = written
         except BaseException:
             if proc.poll() is None:
                 proc.terminate()
@@ -332,9 +342,9 @@ def _follow(cmd: list[str], cwd: Path, log: Path, end_time: float, period: float
             with _RUNNING_LOCK:
                 _RUNNING.discard(proc)
                 _ended += 1
-    if code != 0:
+    if code != 0 and not (told and code == -signal.SIGTERM):
         raise SolverError(f"pimpleFoam failed (exit {code}); case kept in {log.parent}:\n{openfoam.tail(log)}")
-    return told and now is not None and now < end_time * (1 - 1e-9)
+    return told
 
 
 _RUNNING: set[subprocess.Popen] = set()
