@@ -147,7 +147,8 @@ def test_cfd_sweep_on_dask_survives_a_killed_worker(serial, tmp_path):
         np.testing.assert_allclose(ds[name].values, reference[name].values, rtol=SOLVER_REPRODUCIBILITY,
                                    err_msg=name)
     np.testing.assert_allclose(ds["thrust_gain"], reference["thrust_gain"], rtol=SOLVER_REPRODUCIBILITY)
-    worst = max(float(np.max(np.abs(ds[n].values / reference[n].values - 1))) for n in METRICS)
+    with np.errstate(invalid="ignore"):            # a foil's zero mean (0 / 0) is no difference
+        worst = max(float(np.nanmax(np.abs(ds[n].values / reference[n].values - 1))) for n in METRICS)
     print(f"killed worker {seen['victim']} on {seen['case'].name} after {seen['written']}; its solver lived "
           f"{seen['solver_lived_s']:.2f} s more; resumed from t = {starts[1]:g} s; largest relative "
           f"difference from the serial run {worst:.2e}")
