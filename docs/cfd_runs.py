@@ -259,7 +259,7 @@ def status():
     unknotted = [f"{name}_morphing" for name in unknotted if name in plan()]   # the paper's medium row is the verdict's
     if unknotted:
         print(f"{len(unknotted)} stored rows made before the wall's knots (on smooth ramps their morphing foil's "
-              f"power, efficiency and peak 2-8 % off), their morphing foil to make again (about 8 CPU min each): "
+              f"power, efficiency and peak 2-8 % off), their morphing foil to make again (6-10 min of a core each): "
               f"python docs/cfd_runs.py run {' '.join(unknotted)}")
 
 
