@@ -105,14 +105,16 @@ def coarse_wall(courant: float = 2.0, widen: bool = True) -> float:
     the wall time, s."""
     default = solve.WIDEN_AFTER_S
     solve.WIDEN_AFTER_S = default if widen else math.inf
-    with tempfile.TemporaryDirectory() as tmp:
-        os.environ["FLAPFOIL_CACHE_DIR"] = tmp
-        case = paper("coarse", cycles=1, courant=courant)
-        start = time.perf_counter()
-        result = run_case(case, "cfd")
-        wall = time.perf_counter() - start
-        cost = {foil: _cpu(folder / "log.pimpleFoam") for foil, folder in _folders(case).items()}
-    solve.WIDEN_AFTER_S = default
+    try:
+        with tempfile.TemporaryDirectory() as tmp:
+            os.environ["FLAPFOIL_CACHE_DIR"] = tmp
+            case = paper("coarse", cycles=1, courant=courant)
+            start = time.perf_counter()
+            result = run_case(case, "cfd")
+            wall = time.perf_counter() - start
+            cost = {foil: _cpu(folder / "log.pimpleFoam") for foil, folder in _folders(case).items()}
+    finally:
+        solve.WIDEN_AFTER_S = default
     stored = json.loads((DATA / "cfd_verdict.json").read_text())["mesh_study"]["levels"]["coarse"]
     change = ", ".join(f"{foil} {result.metrics[foil]['mean_thrust_n'] / stored[foil]['mean_thrust_n'] - 1:+.3%}"
                        for foil in FOILS)

@@ -61,10 +61,9 @@ def read_list(text: str, width: int) -> np.ndarray:
     return values.reshape(int(count.group(1)), width)
 
 
-def point_field(points: np.ndarray, time: str) -> str:
-    """A time folder's polyMesh/points file (the mesh as moved at `time`)."""
-    header = f"FoamFile {{ version 2.0; format ascii; class vectorField; location \"{time}/polyMesh\"; object points; }}\n"
-    return header + _vectors(points)
+def point_field(points: np.ndarray) -> str:
+    """A time folder's polyMesh/points file (the mesh as moved there)."""
+    return HEADER.format(cls="vectorField", obj="points") + _vectors(points)
 
 
 def fv_schemes() -> str:

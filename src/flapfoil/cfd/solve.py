@@ -223,7 +223,7 @@ def _decompose(case: Path, ranks: int):
         index = foamcase.read_list((rank / "constant" / "polyMesh" / "pointProcAddressing").read_text(), 1)
         folder = rank / latest.name / "polyMesh"
         folder.mkdir(parents=True, exist_ok=True)
-        (folder / "points").write_text(foamcase.point_field(points[index.astype(int).ravel()], latest.name))
+        (folder / "points").write_text(foamcase.point_field(points[index.astype(int).ravel()]))
 
 
 def _free_cores() -> int:
