@@ -9,6 +9,7 @@ import math
 import os
 import re
 import shutil
+import signal
 import subprocess
 import sys
 import time
@@ -379,6 +380,21 @@ def _written_times(folder: Path) -> dict[float, Path]:
     return {float(p.name): p for p in folder.iterdir() if re.fullmatch(r"[0-9.eE+-]+", p.name)}
 
 
+def _stopped_before_its_first_write(case: Path, timeout: float = 600.0) -> int:
+    """Once the case's serial solver has logged its first step, SIGSTOP it and return its pid;
+    it must not have passed its first write (T/8 = 0.0625 s)."""
+    log, record, deadline = case / "log.pimpleFoam", case / solve.SOLVER, time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if record.exists() and log.exists() and re.search(r"^Time = ", log.read_text(), re.M):
+            pid = json.loads(record.read_text())["pid"]
+            os.kill(pid, signal.SIGSTOP)
+            reached = float(re.findall(r"^Time = ([0-9.eE+-]+)", log.read_text(), re.M)[-1])
+            assert reached < 0.0625, f"the serial run reached {reached} s before it could be stopped"
+            return pid
+        time.sleep(0.02)
+    raise AssertionError(f"no solver step in {log} within {timeout} s")
+
+
 def test_a_serial_run_goes_on_in_parallel_on_the_cores_another_run_has_left(serial_run, tmp_path, monkeypatch):
     """Once another run of this process has ended and a core is free, a serial run is ended just
     after its next written state where the wall keeps its shape (after the first camber ramp), is
@@ -395,8 +411,11 @@ def test_a_serial_run_goes_on_in_parallel_on_the_cores_another_run_has_left(seri
         jobs.write(job, folder)
     with ThreadPoolExecutor(2) as pool:
         run = pool.submit(solve.march, widened, 1, SHORT, False)
-        time.sleep(1.0)
-        pool.submit(solve.march, other, 1, 0.002, False).result()
+        solver = _stopped_before_its_first_write(widened)   # however slow the machine, the sibling
+        try:                                                 # ends before the serial run's first write
+            pool.submit(solve.march, other, 1, 0.002, False).result()
+        finally:
+            os.kill(solver, signal.SIGCONT)
         run.result()
     assert len(list(widened.glob("processor*"))) == 2
     starts = sorted((p.name for p in (widened / "postProcessing" / "forces").iterdir()), key=float)
