@@ -154,16 +154,15 @@ def test_the_shipped_fit_is_of_the_stored_cfd_set():
                                        key=data["base_thrust_coefficient_rms_error"].get)
 
 
-def test_two_refits_write_the_same_file(tmp_path):
-    """`flapfoil calibrate` is deterministic: fixed seeds and restarts, exact floats."""
-    files = []
-    for name in ("a.json", "b.json"):
-        code, out, err = run_subprocess(["calibrate", "--base", BASE, "--out", tmp_path / name])
-        assert code == 0, err
-        files.append((tmp_path / name).read_bytes())
-    assert files[0] == files[1]
-    data = json.loads(files[0])
+def test_a_refit_writes_the_shipped_fit_exactly(tmp_path):
+    """`flapfoil calibrate` is deterministic (fixed seeds and restarts, exact floats): a refit of
+    one base in a fresh process gives data/calibration.json's entry for it, float for float."""
+    code, out, err = run_subprocess(["calibrate", "--base", BASE, "--out", tmp_path / "refit.json"])
+    assert code == 0, err
+    data = json.loads((tmp_path / "refit.json").read_text())
     assert data["default_base"] == BASE and set(data["bases"]) == {BASE}
+    assert data["samples"] == cal.fitted()["samples"]
+    assert data["bases"][BASE] == cal.fitted()["bases"][BASE]
     assert len(data["bases"][BASE]["morphing"]["mean_thrust_n"]["x_train"]) == len(data["samples"])
 
 
