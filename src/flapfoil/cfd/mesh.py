@@ -185,10 +185,8 @@ def write_extruded_msh(path, xy: np.ndarray, faces, edges: dict):
     for k, patch in enumerate(edges):
         elements += [(3, k + 1, (a, b, b + n, a + n)) for a, b in edges[patch]]
     front = names.index("frontAndBack") + 1
-    for f in faces:
-        p = xy[list(f)]
-        area = 0.5 * np.sum(p[:, 0] * np.roll(p[:, 1], -1) - np.roll(p[:, 0], -1) * p[:, 1])
-        f = f if area > 0 else f[::-1]              # counter-clockwise seen from +z
+    for f, up in zip(faces, _counter_clockwise(xy, faces)):
+        f = f if up else f[::-1]                    # counter-clockwise seen from +z
         elements.append((3 if len(f) == 4 else 2, front, f[::-1]))          # back face, normal -z
         elements.append((3 if len(f) == 4 else 2, front, tuple(i + n for i in f)))
         elements.append((5 if len(f) == 4 else 6, len(names), f + tuple(i + n for i in f)))
@@ -198,6 +196,19 @@ def write_extruded_msh(path, xy: np.ndarray, faces, edges: dict):
     lines.append("$EndElements")
     with open(path, "w") as fh:
         fh.write("\n".join(lines) + "\n")
+
+
+def _counter_clockwise(xy: np.ndarray, faces) -> list[bool]:
+    """Whether each face (a tuple of node indices) runs counter-clockwise seen from +z: its
+    shoelace sum, sum x_i y_(i+1) - x_(i+1) y_i, is positive (triangles and quads in one operation each)."""
+    up = np.zeros(len(faces), dtype=bool)
+    for size in (3, 4):
+        which = np.array([i for i, f in enumerate(faces) if len(f) == size], dtype=np.int64)
+        if which.size:
+            p = xy[np.array([faces[i] for i in which])]
+            x, y = p[..., 0], p[..., 1]
+            up[which] = np.sum(x * np.roll(y, -1, axis=1) - np.roll(x, -1, axis=1) * y, axis=1) > 0
+    return up.tolist()
 
 
 def _size_fields(foil_lines, pts, surf: Surface, chord: float, level: Level, radius: float):
