@@ -8,7 +8,7 @@ CPU time. Run the timed parts on an otherwise idle machine: ranks that share cor
 processes wait for a scheduler slice at every reduction, and a loaded machine's wall time says
 little (its CPU times still compare).
 
-    python benchmarks/bench_cfd.py [--stretch 0.25] [--coarse-wall [--courant 2]] [--switch-ab N]
+    python benchmarks/bench_cfd.py [--stretch 0.25] [--coarse-wall [--courant 2]] [--switch-ab N] [--case-writing]
 
 --switch-ab N times the coarse case 2 N times, alternately with and without the morphing foil's
 switch to 2 ranks once the rigid one has ended (solve.WIDEN_AFTER_S), so that a machine whose
@@ -82,9 +82,33 @@ def per_level():
                   f"{steps * per_step / 60:13.1f}")
 
 
+def _job(level: str, foil: str = "morphing"):
+    case = case_for_model(paper(level), "cfd")
+    return cfd.jobs(setup_of(case, case.table("cfd")), motion_for(case, foil, derive(case)))[0]
+
+
+def case_writing():
+    """Wall and CPU seconds to write the paper's case for each foil at each mesh level (gmsh's
+    mesh, its extrusion, gmshToFoam and checkMesh, the wall's shape table and the frozen
+    diffusivity): what every run pays before its solver starts."""
+    print("level    foil       wall s  CPU s (this process + its OpenFOAM utilities)")
+    for level in LEVELS:
+        for foil in FOILS:
+            job = _job(level, foil)
+            with tempfile.TemporaryDirectory() as tmp:
+                start, cpu = time.perf_counter(), _cpu_now()
+                jobs.write(job, Path(tmp) / "case")
+                print(f"{level:8s} {foil:9s} {time.perf_counter() - start:7.1f}  {_cpu_now() - cpu:7.1f}")
+
+
+def _cpu_now() -> float:
+    """CPU seconds of this process and of its ended children."""
+    t = os.times()
+    return t.user + t.system + t.children_user + t.children_system
+
+
 def mpi_speedup(stretch: float):
-    case = case_for_model(paper("medium"), "cfd")
-    job = cfd.jobs(setup_of(case, case.table("cfd")), motion_for(case, "morphing", derive(case)))[0]
+    job = _job("medium")
     times = {}
     with tempfile.TemporaryDirectory() as tmp:
         for ranks in (1, 2):
@@ -144,7 +168,12 @@ if __name__ == "__main__":
     parser.add_argument("--courant", type=float, default=2.0, help="max_courant of the timed coarse case")
     parser.add_argument("--switch-ab", type=int, default=0, metavar="N",
                         help="only time the coarse case, N rounds with and without the switch to 2 ranks (~16 min a round)")
+    parser.add_argument("--case-writing", action="store_true",
+                        help="only time the writing of the paper's case at each mesh level (~2 min)")
     args = parser.parse_args()
+    if args.case_writing:
+        case_writing()
+        sys.exit()
     if args.switch_ab:
         switch_ab(args.switch_ab, args.courant)
         sys.exit()
