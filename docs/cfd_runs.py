@@ -422,15 +422,13 @@ def write_reference(results: dict):
             result, stored = results.get(name), rows.get((p.name, "medium" if suffix else "coarse"))
             if result is not None or (stored and f"{name}_morphing" in results):
                 new = reference.row(p, result) if result is not None else _with_morphing(stored, results[f"{name}_morphing"])
-                old = rows.get((new["point"], new["mesh"]), {})
-                same = all(_cell(old.get(k)) == _cell(v) for k, v in new.items())   # the cached run read again
-                rows[(new["point"], new["mesh"])] = {"versions": old["versions"] if same else versions,
-                                                     "date": old["date"] if same else time.strftime("%Y-%m-%d"), **new}
+                rows[(new["point"], new["mesh"])] = _made(rows.get((new["point"], new["mesh"]), {}), new, versions)
     # the paper's point on the medium mesh: the verdict's first measured cycle (1 + 1 cycles, as the set's rows)
     medium = json.loads((DATA / "cfd_verdict.json").read_text())["mesh_study"]["levels"].get("medium")
     if medium and ("paper", "coarse") in rows:
-        rows[("paper", "medium")] = {**rows[("paper", "coarse")], "mesh": "medium", "thrust_gain": medium["thrust_gain"],
-                                     **{f"{f}_{m}": medium[f][m] for f in FOILS for m in reference.METRICS}}
+        new = {**_values(rows[("paper", "coarse")]), "mesh": "medium", "thrust_gain": medium["thrust_gain"],
+               **{f"{f}_{m}": medium[f][m] for f in FOILS for m in reference.METRICS}}
+        rows[("paper", "medium")] = _made(rows.get(("paper", "medium"), {}), new, versions)
     if not rows:
         return
     order = {p.name: i for i, p in enumerate(reference.points())}
@@ -444,10 +442,23 @@ def write_reference(results: dict):
             writer.writerow({k: _cell(v) for k, v in rows[key].items()})
 
 
+def _values(row: dict) -> dict:
+    """A row without its provenance (versions, date)."""
+    return {k: v for k, v in row.items() if k not in ("versions", "date")}
+
+
+def _made(old: dict, new: dict, versions: str) -> dict:
+    """`new` with its provenance: the stored row's where its values are the same (the cached run
+    read again), else today's."""
+    same = bool(old) and all(_cell(old.get(k)) == _cell(v) for k, v in new.items())
+    return {"versions": old["versions"] if same else versions,
+            "date": old["date"] if same else time.strftime("%Y-%m-%d"), **new}
+
+
 def _with_morphing(stored: dict, result) -> dict:
     """A stored row with its morphing foil's values (and the gain) from `result`, a run of that
     foil alone."""
-    new = {k: v for k, v in stored.items() if k not in ("versions", "date")}
+    new = _values(stored)
     new.update({f"morphing_{m}": result.metrics["morphing"][m] for m in reference.METRICS})
     new["thrust_gain"] = new["morphing_mean_thrust_n"] / new["symmetric_mean_thrust_n"]
     return new
