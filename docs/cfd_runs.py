@@ -259,7 +259,7 @@ def status():
     unknotted = [f"{name}_morphing" for name in unknotted if name in plan()]   # the paper's medium row is the verdict's
     if unknotted:
         print(f"{len(unknotted)} stored rows made before the wall's knots (on smooth ramps their morphing foil's "
-              f"power, efficiency and peak 2-8 % off), their morphing foil to make again (6-10 min of a core each): "
+              f"power, efficiency and peak up to about 10 % off), their morphing foil to make again (6-10 min of a core each): "
               f"python docs/cfd_runs.py run {' '.join(unknotted)}")
 
 
@@ -478,7 +478,7 @@ def _versions() -> str:
 
 #: in a row's `versions`: its morphing wall was knotted inside the camber ramps (cfd.job.wall_knots);
 #: rows made before moved it linearly between the samples: on smooth ramps that biased the morphing
-#: foil's power, efficiency and peak force by 2-8 % and its thrust by up to 0.5 % (docs/cfd.md)
+#: foil's power, efficiency and peak force by up to about 10 % and its thrust by up to 0.9 % (docs/cfd.md)
 KNOTTED = "wall knotted in the ramps"
 
 
