@@ -255,8 +255,9 @@ def status():
     if any(name.startswith("reference_lhs") and not name.endswith("_medium") for name in missing):
         print("the sample's coarse points, through the sweep machinery: python docs/cfd_runs.py run sample")
     unknotted = [f"reference_{r['point']}" + ("" if r["mesh"] == "coarse" else f"_{r['mesh']}")
-                 for r in reference.load(DATA / "cfd_reference.csv") if KNOTTED not in r["versions"]]
-    unknotted = [f"{name}_morphing" for name in unknotted if name in plan()]   # the paper's medium row is the verdict's
+                 for r in reference.load(DATA / "cfd_reference.csv")
+                 if KNOTTED not in r["versions"] and r["point"] != "paper"]   # the paper's rows are the verdict's
+    unknotted = [f"{name}_morphing" for name in unknotted if name in plan()]
     if unknotted:
         print(f"{len(unknotted)} stored rows made before the wall's knots (on smooth ramps their morphing foil's "
               f"power, efficiency and peak up to about 10 % off), their morphing foil to make again (6-10 min of a core each): "
@@ -415,7 +416,7 @@ def write_reference(results: dict):
     in earlier sessions stay, with their versions and date, unless a run made again changed them."""
     path = DATA / "cfd_reference.csv"
     rows = {(r["point"], r["mesh"]): r for r in reference.load(path)} if path.exists() else {}
-    versions = _versions()
+    stored_rows, versions = dict(rows), _versions()
     for p in reference.points():
         for suffix in ("", "_medium"):
             name = f"reference_{p.name}{suffix}"
@@ -423,12 +424,14 @@ def write_reference(results: dict):
             if result is not None or (stored and f"{name}_morphing" in results):
                 new = reference.row(p, result) if result is not None else _with_morphing(stored, results[f"{name}_morphing"])
                 rows[(new["point"], new["mesh"])] = _made(rows.get((new["point"], new["mesh"]), {}), new, versions)
-    # the paper's point on the medium mesh: the verdict's first measured cycle (1 + 1 cycles, as the set's rows)
-    medium = json.loads((DATA / "cfd_verdict.json").read_text())["mesh_study"]["levels"].get("medium")
-    if medium and ("paper", "coarse") in rows:
-        new = {**_values(rows[("paper", "coarse")]), "mesh": "medium", "thrust_gain": medium["thrust_gain"],
-               **{f"{f}_{m}": medium[f][m] for f in FOILS for m in reference.METRICS}}
-        rows[("paper", "medium")] = _made(rows.get(("paper", "medium"), {}), new, versions)
+    # the paper's point: the verdict's mesh study, coarse and medium (its first measured cycle: 1 + 1
+    # cycles, as the set's rows), so that its mesh error compares like with like
+    levels = json.loads((DATA / "cfd_verdict.json").read_text())["mesh_study"]["levels"]
+    for mesh in ("coarse", "medium"):
+        if levels.get(mesh) and ("paper", "coarse") in rows:
+            new = {**_values(rows[("paper", "coarse")]), "mesh": mesh, "thrust_gain": levels[mesh]["thrust_gain"],
+                   **{f"{f}_{m}": levels[mesh][f][m] for f in FOILS for m in reference.METRICS}}
+            rows[("paper", mesh)] = _made(stored_rows.get(("paper", mesh), {}), new, versions)
     if not rows:
         return
     order = {p.name: i for i, p in enumerate(reference.points())}
