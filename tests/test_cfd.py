@@ -389,7 +389,9 @@ def _stopped_before_its_first_write(case: Path, timeout: float = 600.0) -> int:
             pid = json.loads(record.read_text())["pid"]
             os.kill(pid, signal.SIGSTOP)
             reached = float(re.findall(r"^Time = ([0-9.eE+-]+)", log.read_text(), re.M)[-1])
-            assert reached < 0.0625, f"the serial run reached {reached} s before it could be stopped"
+            if reached >= 0.0625:            # let it go on, or the pool would wait for it forever
+                os.kill(pid, signal.SIGCONT)
+                raise AssertionError(f"the serial run reached {reached} s before it could be stopped")
             return pid
         time.sleep(0.02)
     raise AssertionError(f"no solver step in {log} within {timeout} s")
