@@ -254,13 +254,12 @@ def status():
     print(f"{len(missing)} still to run: python docs/cfd_runs.py run {' '.join(missing)}" if missing else "all finished")
     if any(name.startswith("reference_lhs") and not name.endswith("_medium") for name in missing):
         print("the sample's coarse points, through the sweep machinery: python docs/cfd_runs.py run sample")
-    unknotted = [f"reference_{r['point']}" + ("" if r["mesh"] == "coarse" else f"_{r['mesh']}")
+    unknotted = [f"reference_{r['point']}" + ("" if r["mesh"] == "coarse" else f"_{r['mesh']}") + "_morphing"
                  for r in reference.load(DATA / "cfd_reference.csv")
                  if KNOTTED not in r["versions"] and r["point"] != "paper"]   # the paper's rows are the verdict's
-    unknotted = [f"{name}_morphing" for name in unknotted if name in plan()]
     if unknotted:
         print(f"{len(unknotted)} stored rows made before the wall's knots (on smooth ramps their morphing foil's "
-              f"power, efficiency and peak up to about 10 % off), their morphing foil to make again (6-10 min of a core each): "
+              f"power, efficiency and peak up to about 10 % off), their morphing foil to make again (5-12 min of a core each): "
               f"python docs/cfd_runs.py run {' '.join(unknotted)}")
 
 
