@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import fcntl
 import os
+import shutil
 import tempfile
 from pathlib import Path
 
@@ -39,6 +40,20 @@ def _share_the_machine(request):
         finally:
             fcntl.flock(run, fcntl.LOCK_UN)
             fcntl.flock(gate, fcntl.LOCK_UN)
+
+
+def made_once(name: str, make) -> Path:
+    """The folder `name` that `make(folder)` fills once a test session, on whichever xdist worker
+    asks first; the others wait on its lock and find it made. For costly runs (a CFD case) that
+    several workers' module fixtures start from: copy it before changing it."""
+    folder = Path(os.environ["FLAPFOIL_TEST_LOCKS"]) / name
+    with open(folder.with_suffix(".lock"), "a") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if not folder.with_suffix(".made").exists():
+            shutil.rmtree(folder, ignore_errors=True)
+            make(folder)
+            folder.with_suffix(".made").touch()
+    return folder
 
 
 @pytest.fixture(scope="session")

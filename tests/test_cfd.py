@@ -20,6 +20,7 @@ import numpy as np
 import pytest
 
 from cli_helpers import run_subprocess
+from conftest import made_once
 from flapfoil.case import case_from_dict, derive, setup_of
 from flapfoil.cfd import foamcase, mesh, openfoam, results, solve
 from flapfoil.cfd import job as jobs
@@ -222,8 +223,10 @@ def test_morphing_cycle_keeps_the_mesh_valid_and_the_camber_arrives(tmp_path):
 
 @pytest.fixture(scope="module")
 def serial_run(tmp_path_factory):
+    """QUICK's morphing foil run to SHORT: one run a session, each module's own copy of it."""
     folder = tmp_path_factory.mktemp("cfd") / "serial"
-    return _job(QUICK), folder, _short_run(_job(QUICK), folder)
+    shutil.copytree(made_once("cfd-serial-run", lambda f: _short_run(_job(QUICK), f)), folder)
+    return _job(QUICK), folder, results.table(folder / "postProcessing" / "forces", "force.dat")
 
 
 def test_short_run_forces_are_finite_and_the_foil_pushes_water(serial_run):
