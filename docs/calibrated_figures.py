@@ -61,7 +61,7 @@ def parity(acc: dict, path: Path = FIGURE) -> Path:
 
 def table(acc: dict) -> str:
     rows = [("C_T rms relative error", "thrust_coefficient_rms_error", ".1%"),
-            ("thrust gain rms error", "thrust_gain_rms_error", ".3f"),
+            ("thrust gain rms error", "thrust_gain_rms_error", ".4f"),
             ("mean power rms relative error", "mean_power_w_rms_error", ".1%"),
             ("peak vertical force rms relative error", "peak_vertical_n_rms_error", ".1%")]
     lo, ho = acc["leave_one_out"], acc["held_out"]
