@@ -8,11 +8,14 @@ CPU time. Run the timed parts on an otherwise idle machine: ranks that share cor
 processes wait for a scheduler slice at every reduction, and a loaded machine's wall time says
 little (its CPU times still compare).
 
-    python benchmarks/bench_cfd.py [--stretch 0.25] [--coarse-wall [--courant 2]] [--switch-ab N] [--case-writing]
+    python benchmarks/bench_cfd.py [--stretch 0.25] [--coarse-wall [--courant 2]] [--switch-ab N] [--medium-cpu]
+                                   [--case-writing]
 
 --switch-ab N times the coarse case 2 N times, alternately with and without the morphing foil's
 switch to 2 ranks once the rigid one has ended (solve.WIDEN_AFTER_S), so that a machine whose
-speed drifts over the hour weighs on both alike.
+speed drifts over the hour weighs on both alike. --medium-cpu times the medium paper's case on smooth
+ramps from an empty cache (1 + 2 cycles, both foils at once, one rank each throughout): each foil's
+CPU time, the rigid one's the measure of the machine's speed.
 """
 
 from __future__ import annotations
@@ -122,32 +125,45 @@ def mpi_speedup(stretch: float):
           f"2 ranks {times[2]:.1f} s, speed-up {times[1] / times[2]:.2f}x")
 
 
-def coarse_wall(courant: float = 2.0, widen: bool = True) -> float:
-    """`flapfoil run`'s path on the coarse paper's case (1 + 1 cycles) from an empty cache, at
-    `max_courant`, with or without the switch to 2 ranks; its means against the stored run at
-    the default Courant 2 (cfd_verdict.json's coarse level: the same case, linear ramps). Returns
-    the wall time, s."""
+def timed_run(case, stored: dict, label: str, widen: bool = True) -> float:
+    """`flapfoil run`'s path on `case` from an empty cache, with or without the morphing foil's
+    switch to 2 ranks once the rigid one has ended: wall time, each foil's steps and CPU time, and
+    its means against the `stored` run of the same case. Returns the wall time, s."""
     default = solve.WIDEN_AFTER_S
     solve.WIDEN_AFTER_S = default if widen else math.inf
     try:
         with tempfile.TemporaryDirectory() as tmp:
             os.environ["FLAPFOIL_CACHE_DIR"] = tmp
-            case = paper("coarse", cycles=1, courant=courant)
             start = time.perf_counter()
             result = run_case(case, "cfd")
             wall = time.perf_counter() - start
             cost = {foil: _cpu(folder / "log.pimpleFoam") for foil, folder in _folders(case).items()}
     finally:
         solve.WIDEN_AFTER_S = default
-    stored = json.loads((DATA / "cfd_verdict.json").read_text())["mesh_study"]["levels"]["coarse"]
     change = ", ".join(f"{foil} {result.metrics[foil]['mean_thrust_n'] / stored[foil]['mean_thrust_n'] - 1:+.3%}"
                        for foil in FOILS)
-    print(f"coarse paper's case, Courant {courant:g}, 1 + 1 cycles, both foils ({cfd.concurrent_runs(None)} runs at "
-          f"once{'' if widen else ', no switch to 2 ranks'}): {wall / 60:.1f} min wall, thrust gain {result.thrust_gain:.4f}; " +
+    print(f"{label}, both foils ({cfd.concurrent_runs(None)} runs at once{'' if widen else ', no switch to 2 ranks'}): "
+          f"{wall / 60:.1f} min wall, thrust gain {result.thrust_gain:.4f}; " +
           ", ".join(f"{foil} {steps} steps, {cpu / 60:.1f} CPU min" for foil, (cpu, steps) in cost.items()) +
-          f"; mean thrust against the stored Courant-2 run: {change}, gain "
-          f"{result.thrust_gain / stored['thrust_gain'] - 1:+.3%}", flush=True)
+          f"; mean thrust against the stored run: {change}, gain {result.thrust_gain / stored['thrust_gain'] - 1:+.3%}",
+          flush=True)
     return wall
+
+
+def coarse_wall(courant: float = 2.0, widen: bool = True) -> float:
+    """The coarse paper's case (1 + 1 cycles, linear ramps) at `max_courant`, against the stored run
+    at the default Courant 2 (cfd_verdict.json's coarse level). Returns the wall time, s."""
+    stored = json.loads((DATA / "cfd_verdict.json").read_text())["mesh_study"]["levels"]["coarse"]
+    return timed_run(paper("coarse", cycles=1, courant=courant), stored,
+                     f"coarse paper's case, Courant {courant:g}, 1 + 1 cycles", widen)
+
+
+def medium_cpu() -> float:
+    """The medium paper's case on smooth ramps (1 + 2 cycles, the verdict's run), one rank a foil
+    throughout so that each foil's CPU time is its whole cost, against cfd_smooth_ramp.json's run."""
+    stored = json.loads((DATA / "cfd_smooth_ramp.json").read_text())["runs"]["paper_smooth_medium"]
+    return timed_run(paper("medium", ramp="smooth"), stored, "medium paper's case, smooth ramps, 1 + 2 cycles",
+                     widen=False)
 
 
 def switch_ab(rounds: int, courant: float):
@@ -168,11 +184,16 @@ if __name__ == "__main__":
     parser.add_argument("--courant", type=float, default=2.0, help="max_courant of the timed coarse case")
     parser.add_argument("--switch-ab", type=int, default=0, metavar="N",
                         help="only time the coarse case, N rounds with and without the switch to 2 ranks (~16 min a round)")
+    parser.add_argument("--medium-cpu", action="store_true",
+                        help="only time the medium paper's case on smooth ramps, one rank a foil (~35 min)")
     parser.add_argument("--case-writing", action="store_true",
                         help="only time the writing of the paper's case at each mesh level (~2 min)")
     args = parser.parse_args()
     if args.case_writing:
         case_writing()
+        sys.exit()
+    if args.medium_cpu:
+        medium_cpu()
         sys.exit()
     if args.switch_ab:
         switch_ab(args.switch_ab, args.courant)
