@@ -530,7 +530,7 @@ def test_flapfoil_run_cfd_json_contract_cache_and_cluster_round_trip(tmp_path):
         assert len(ran) == 1, foil                                   # the case `flapfoil run` kept
         # every input file (mesh included; not the logs) as `flapfoil run` ran it
         names = [f.relative_to(cluster) for f in cluster.rglob("*") if f.is_file() and not f.name.startswith("log.")]
-        assert all(_content(ran[0] / n) == _content(cluster / n) for n in names), foil
+        assert not [str(n) for n in names if _content(ran[0] / n) != _content(cluster / n)], foil   # the files that differ
     allruns = [subprocess.Popen([str(tmp_path / "cluster" / foil / "Allrun")], env=openfoam.environment())
                for foil in ("symmetric", "morphing")]                # side by side, one core each
     assert [p.wait() for p in allruns] == [0, 0]
