@@ -173,12 +173,27 @@ def test_checkmesh_passes_at_every_level_and_both_extreme_cambers(tmp_path, leve
 
 def test_the_mesh_is_deterministic(tmp_path):
     """The same inputs give the same mesh file, node for node (the solver's iterations follow
-    the numbering, so a reordered mesh would move the results at the solver's tolerance)."""
+    the numbering, so a reordered mesh would move the results at the solver's tolerance). gmsh
+    lists some cells' nodes in either direction from one process to the next (on TINY's morphing
+    foil in one process of about fourteen), so each face is kept counter-clockwise from its
+    lowest node, and the faces sorted: nothing of gmsh's direction or numbering reaches the file."""
     family = section_family("NACA0012", "NACA6412")
     files = [tmp_path / f"{i}.msh" for i in range(2)]
     for f in files:
         mesh.write_msh(f, family, 0.5, 0.1, 1 / 3, mesh.LEVELS["coarse"], 20.0, (0.01, 0.2))
     assert files[0].read_bytes() == files[1].read_bytes()
+    job = _job(TINY)
+    surf = mesh.foil_surface(job.family, job.level)
+    xy = mesh.to_body(surf.points(job.family, float(job.delta[0])), job.chord, job.pivot)
+    with mesh._GMSH:
+        nodes, faces, _ = mesh._mesh_plane(mesh.gmsh_module(), xy, surf, job.chord, job.level,
+                                           job.options.domain_chords)
+    assert faces == sorted(faces) and all(f[0] == min(f) for f in faces)
+    for size in (3, 4):
+        p = nodes[np.array([f for f in faces if len(f) == size])]
+        fan = p[:, 1:] - p[:, :1]                          # the cell as a fan of triangles from its first node
+        area = 0.5 * np.sum(fan[:, :-1, 0] * fan[:, 1:, 1] - fan[:, :-1, 1] * fan[:, 1:, 0], axis=1)
+        assert np.all(area > 0), size
 
 
 def _points(case: Path, time: str) -> np.ndarray:
@@ -487,7 +502,9 @@ TINY = {**QUICK, "motion": {**QUICK["motion"], "frequency_hz": 10.0, "heave_over
 #: vertical force, from the first sample on) with the same cache key (every case file but the
 #: mesh) and the same checkMesh figures to 10 digits (its mesh was not kept); eight runs alone,
 #: loaded and idle, were bitwise equal, three in test runs within 1e-6. What flapfoil writes,
-#: mesh included, is compared byte for byte.
+#: mesh included, is compared byte for byte. (Found later: gmsh lists some cells' nodes in either
+#: direction from one process to the next, which reordered the mesh's faces; the cells are now
+#: written in one direction, test_the_mesh_is_deterministic.)
 SOLVER_REPRODUCIBILITY = 1e-3
 
 

@@ -144,9 +144,11 @@ def place(xy: np.ndarray, pose) -> np.ndarray:
 
 
 def _mesh_2d(plane, foil_lines, arcs):
-    """(node coordinates, faces (node-index tuples), wall edges by patch) of the meshed plane,
-    numbered canonically (nodes by position, faces and edges by their nodes): gmsh's own
-    numbering changes from run to run, and the solver's iterations follow it."""
+    """(node coordinates, faces (node-index tuples, counter-clockwise from their lowest node),
+    wall edges by patch) of the meshed plane, numbered canonically (nodes by position, faces and
+    edges by their nodes): gmsh's own numbering, and the direction in which it lists a cell's
+    nodes, change from run to run (in about one process of fourteen on the tests' tiny case), and
+    the solver's iterations follow them."""
     gmsh = gmsh_module()
 
     tags, coords, _ = gmsh.model.mesh.getNodes()
@@ -157,22 +159,25 @@ def _mesh_2d(plane, foil_lines, arcs):
     used = used[np.lexsort((xy_all[used, 1], xy_all[used, 0]))]   # only nodes of cells, by (x, y)
     index = np.zeros(len(xy_all), dtype=np.int64)
     index[used] = np.arange(used.size)
-    faces = []
+    xy, faces = xy_all[used], []
     for etype, nodes in cells:
-        for f in index[nodes].reshape(-1, {2: 3, 3: 4}[etype]).tolist():
+        cycles = index[nodes].reshape(-1, {2: 3, 3: 4}[etype])
+        for f, up in zip(cycles.tolist(), _counter_clockwise(xy, cycles)):
+            f = f if up else f[::-1]
             k = f.index(min(f))
-            faces.append(tuple(f[k:] + f[:k]))            # same cycle, from its lowest node
+            faces.append(tuple(f[k:] + f[:k]))            # the same cycle, from its lowest node
     edges = {}
     for patch, curves in (("foil", foil_lines), ("farfield", arcs)):
         pairs = np.concatenate([index[gmsh.model.mesh.getElements(1, c)[2][0].astype(np.int64)].reshape(-1, 2)
                                 for c in curves])
         edges[patch] = pairs[np.lexsort((pairs.max(axis=1), pairs.min(axis=1)))]
-    return xy_all[used], sorted(faces), edges
+    return xy, sorted(faces), edges
 
 
 def write_extruded_msh(path, xy: np.ndarray, faces, edges: dict):
-    """Extrude a 2D mesh by THICKNESS in z (one cell) into a gmsh 2.2 ASCII file: prisms and
-    hexahedra, wall patches from `edges`, and the front and back faces as `frontAndBack`."""
+    """Extrude a 2D mesh (its faces counter-clockwise seen from +z) by THICKNESS in z (one cell)
+    into a gmsh 2.2 ASCII file: prisms and hexahedra, wall patches from `edges`, and the front
+    and back faces as `frontAndBack`."""
     n = len(xy)
     names = list(edges) + ["frontAndBack", "fluid"]
     lines = ["$MeshFormat", "2.2 0 8", "$EndMeshFormat", "$PhysicalNames", str(len(names))]
@@ -185,8 +190,7 @@ def write_extruded_msh(path, xy: np.ndarray, faces, edges: dict):
     for k, patch in enumerate(edges):
         elements += [(3, k + 1, (a, b, b + n, a + n)) for a, b in edges[patch]]
     front = names.index("frontAndBack") + 1
-    for f, up in zip(faces, _counter_clockwise(xy, faces)):
-        f = f if up else f[::-1]                    # counter-clockwise seen from +z
+    for f in faces:
         elements.append((3 if len(f) == 4 else 2, front, f[::-1]))          # back face, normal -z
         elements.append((3 if len(f) == 4 else 2, front, tuple(i + n for i in f)))
         elements.append((5 if len(f) == 4 else 6, len(names), f + tuple(i + n for i in f)))
@@ -198,17 +202,11 @@ def write_extruded_msh(path, xy: np.ndarray, faces, edges: dict):
         fh.write("\n".join(lines) + "\n")
 
 
-def _counter_clockwise(xy: np.ndarray, faces) -> list[bool]:
-    """Whether each face (a tuple of node indices) runs counter-clockwise seen from +z: its
-    shoelace sum, sum x_i y_(i+1) - x_(i+1) y_i, is positive (triangles and quads in one operation each)."""
-    up = np.zeros(len(faces), dtype=bool)
-    for size in (3, 4):
-        which = np.array([i for i, f in enumerate(faces) if len(f) == size], dtype=np.int64)
-        if which.size:
-            p = xy[np.array([faces[i] for i in which])]
-            x, y = p[..., 0], p[..., 1]
-            up[which] = np.sum(x * np.roll(y, -1, axis=1) - np.roll(x, -1, axis=1) * y, axis=1) > 0
-    return up.tolist()
+def _counter_clockwise(xy: np.ndarray, cycles: np.ndarray) -> list[bool]:
+    """Whether each cell (a row of node indices, all of one shape) runs counter-clockwise seen
+    from +z: its shoelace sum, sum x_i y_(i+1) - x_(i+1) y_i, is positive."""
+    x, y = xy[cycles, 0], xy[cycles, 1]
+    return (np.sum(x * np.roll(y, -1, axis=1) - np.roll(x, -1, axis=1) * y, axis=1) > 0).tolist()
 
 
 def _size_fields(foil_lines, pts, surf: Surface, chord: float, level: Level, radius: float):
