@@ -55,11 +55,16 @@ def _cpu_per_step(log: Path) -> float:
     return total / steps
 
 
-def _folders(case) -> dict:
-    """The cache folder of each foil's run of a case."""
+def _jobs(case) -> dict:
+    """The CFD job of each foil of a case."""
     c = case_for_model(case, "cfd")
     d, setup = derive(c), setup_of(c, c.table("cfd"))
-    return {foil: solve.cache_root() / jobs.key(cfd.jobs(setup, motion_for(c, foil, d))[0]) for foil in FOILS}
+    return {foil: cfd.jobs(setup, motion_for(c, foil, d))[0] for foil in FOILS}
+
+
+def _folders(case) -> dict:
+    """The cache folder of each foil's run of a case."""
+    return {foil: solve.cache_root() / jobs.key(job) for foil, job in _jobs(case).items()}
 
 
 #: the paper's-case runs of the plan whose cost is printed: each mesh level (linear ramps, the
@@ -85,19 +90,13 @@ def per_level():
                   f"{steps * per_step / 60:13.1f}")
 
 
-def _job(level: str, foil: str = "morphing"):
-    case = case_for_model(paper(level), "cfd")
-    return cfd.jobs(setup_of(case, case.table("cfd")), motion_for(case, foil, derive(case)))[0]
-
-
 def case_writing():
     """Wall and CPU seconds to write the paper's case for each foil at each mesh level (gmsh's
     mesh, its extrusion, gmshToFoam and checkMesh, the wall's shape table and the frozen
     diffusivity): what every run pays before its solver starts."""
     print("level    foil       wall s  CPU s (this process + its OpenFOAM utilities)")
     for level in LEVELS:
-        for foil in FOILS:
-            job = _job(level, foil)
+        for foil, job in _jobs(paper(level)).items():
             with tempfile.TemporaryDirectory() as tmp:
                 start, cpu = time.perf_counter(), _cpu_now()
                 jobs.write(job, Path(tmp) / "case")
@@ -111,7 +110,7 @@ def _cpu_now() -> float:
 
 
 def mpi_speedup(stretch: float):
-    job = _job("medium")
+    job = _jobs(paper("medium"))["morphing"]
     times = {}
     with tempfile.TemporaryDirectory() as tmp:
         for ranks in (1, 2):
