@@ -519,6 +519,11 @@ def _content(f: Path):
         return {name: arrays[name].tobytes() for name in arrays.files}
 
 
+def _differing(a: Path, b: Path, names) -> list[str]:
+    """The files among `names` (relative paths) whose content differs between folders a and b."""
+    return [str(n) for n in names if _content(a / n) != _content(b / n)]
+
+
 @pytest.mark.xdist_group("cfd-long")
 def test_flapfoil_run_cfd_json_contract_cache_and_cluster_round_trip(tmp_path):
     """`flapfoil run` runs the two foils at once where the machine has 2 cores (one solver each,
@@ -547,7 +552,7 @@ def test_flapfoil_run_cfd_json_contract_cache_and_cluster_round_trip(tmp_path):
         assert len(ran) == 1, foil                                   # the case `flapfoil run` kept
         # every input file (mesh included; not the logs) as `flapfoil run` ran it
         names = [f.relative_to(cluster) for f in cluster.rglob("*") if f.is_file() and not f.name.startswith("log.")]
-        assert not [str(n) for n in names if _content(ran[0] / n) != _content(cluster / n)], foil   # the files that differ
+        assert not _differing(ran[0], cluster, names), foil
     allruns = [subprocess.Popen([str(tmp_path / "cluster" / foil / "Allrun")], env=openfoam.environment())
                for foil in ("symmetric", "morphing")]                # side by side, one core each
     assert [p.wait() for p in allruns] == [0, 0]

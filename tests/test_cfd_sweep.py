@@ -22,7 +22,7 @@ from cli_helpers import run_subprocess
 from flapfoil.cfd import solve
 from flapfoil.sweep import run_sweep, spec_from_dict
 from flapfoil.sweep.dataset import open_result
-from test_cfd import SOLVER_REPRODUCIBILITY, TINY, _content
+from test_cfd import SOLVER_REPRODUCIBILITY, TINY, _content, _differing
 
 distributed = pytest.importorskip("distributed")
 psutil = pytest.importorskip("psutil")
@@ -186,7 +186,7 @@ def test_cfd_write_of_a_sweep_runs_on_slurm_and_reads_back(serial, tmp_path):
         ran = [c for c in cache.iterdir() if _content(c / "flapfoil.json") == meta]
         assert len(ran) == 1, name
         files = [f.relative_to(written) for f in written.rglob("*") if f.is_file() and not f.name.startswith("log.")]
-        assert not [str(f) for f in files if _content(ran[0] / f) != _content(written / f)], name   # the files that differ
+        assert not _differing(ran[0], written, files), name
         shutil.copytree(ran[0] / "postProcessing", written / "postProcessing")
         if name.endswith("symmetric"):         # its final state: the array task's Allrun starts at the end
             last = _written(ran[0])[-1]
