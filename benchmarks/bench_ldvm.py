@@ -1,7 +1,8 @@
 """Speed of the LDVM march (models.ldvm): the paper's case, the cost against the number of cycles
 (far-wake lumping keeps it near-linear), and the ratio to the LUDVM peer on the same motion.
 
-    model time: both foils of the paper's case, 300 steps per cycle, the warm-up cycle, 1 settling + 3 cycles,
+    model time: both foils of the paper's case, 300 steps per cycle (the march's step set to the samples'),
+        the warm-up cycle, 1 settling + 3 cycles,
         LESP_crit 0.2 (compiled kernels warm), wall and CPU time (best of --repeat);
     cycles: the symmetric foil at 1, 2, 4, 8, 16 cycles (no warm-up cycle), time per cycle;
     peer (with --ludvm PEER_FOLDER, the folder with run.sh): the peer's own timer on its motion
@@ -26,10 +27,15 @@ from flapfoil.metrics import cycle_metrics
 from flapfoil.models import ldvm
 
 
+PERIOD_CHORDS = 5.0   # the paper's motion: U T / c = 2 (h0 / c) / St
+
+
 def _case(steps, cycles, settle, warm=1):
+    """The paper's motion, marched on its samples' step (`steps` a cycle)."""
     return case_from_dict({"simulation": {"model": "ldvm", "steps_per_cycle": steps, "cycles": cycles,
                                           "settle_cycles": settle},
-                           "ldvm": {"lesp_crit": 0.2, "viscous_drag": False, "warm_cycles": warm}})
+                           "ldvm": {"lesp_crit": 0.2, "viscous_drag": False, "warm_cycles": warm,
+                                    "step_chords": PERIOD_CHORDS / steps}})
 
 
 def march(case, foils=runner.FOILS):

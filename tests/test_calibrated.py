@@ -75,7 +75,8 @@ def test_mirrored_motion_gets_the_same_correction_and_mirrored_loads():
     case = case_for_model(case_from_dict({"simulation": {"steps_per_cycle": 64}}), "calibrated")
     model, polars = models.resolve("calibrated"), polars_for(case)
     setup = setup_of(case, model_options(case, "calibrated"))
-    m = motion_for(case, "morphing", derive(case))
+    # both marched on their samples' interpolant, as a motion changed after sampling is (resample_case)
+    m = replace(motion_for(case, "morphing", derive(case)), constants=None)
     flip = replace(m, **{k: -getattr(m, k) for k in ("h", "h_dot", "h_ddot", "theta", "theta_dot", "theta_ddot",
                                                      "delta", "delta_dot")})
     np.testing.assert_allclose(cal.features(setup, flip)[0], cal.features(setup, m)[0], rtol=1e-12)

@@ -29,13 +29,27 @@ def test_smooth_ramp_peak_force_converges_in_the_panel_method():
     assert max(smooth) < 0.2 * min(linear)
 
 
-LDVM_STEP = pytest.mark.xfail(strict=True, reason="LDVM's shed LEV circulation moves with its step (docs/ldvm.md): the "
-                               "morphing foil's peak 0.306 / 0.288 / 0.265 N at 256 / 512 / 1024 steps")
-
-
-@pytest.mark.parametrize("model", ["quasi-steady", "quasi-steady+added-mass", "theodorsen", "dynamic-stall",
-                                   pytest.param("ldvm", marks=LDVM_STEP)])
+@pytest.mark.parametrize("model", ["quasi-steady", "quasi-steady+added-mass", "theodorsen", "dynamic-stall", "ldvm"])
 def test_smooth_ramp_peak_force_converges(model):
     peaks = [_peak(model, n, "smooth") for n in (256, 512)]
     assert np.isfinite(peaks).all()
     assert peaks[1] == pytest.approx(peaks[0], rel=0.02)
+
+
+def test_the_ldvm_marches_the_same_whatever_the_samples():
+    """The LDVM marches on its own step (step_chords) with the motion sampled anew at it
+    (kinematics.resample_case), so 256, 512 and 1024 samples a cycle read one march: the cycle
+    means agree within 1e-4 (the box means' windows lie half a sample apart on a march that is not
+    exactly periodic: measured 2e-5), and the peaks differ only by the box means (docs/ldvm.md;
+    measured on the paper's smooth case: morphing 0.2911 / 0.2930 / 0.2930 N, symmetric 0.2201 /
+    0.2227 / 0.2227 N). On the samples' own step the morphing peak fell 6-8 % a halving."""
+    def run(steps):
+        case = case_from_dict({"motion": {"camber_schedule": "finite-rate", "camber_transition_time": 0.5,
+                                          "camber_ramp": "smooth"},
+                               "simulation": {"model": "ldvm", "steps_per_cycle": steps}}, "ramp test")
+        return run_case(case).metrics
+    runs = [run(n) for n in (256, 512, 1024)]
+    for foil in ("symmetric", "morphing"):
+        means = [r[foil]["mean_thrust_n"] for r in runs]
+        assert max(means) - min(means) < 1e-4 * abs(means[0])
+        assert runs[2][foil]["peak_vertical_n"] == pytest.approx(runs[1][foil]["peak_vertical_n"], rel=1e-3)

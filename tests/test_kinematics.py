@@ -194,3 +194,28 @@ def test_batch_of_finite_rate_motions_equals_each_alone():
         for name in ("t", "h", "h_dot", "theta", "theta_dot", "delta", "delta_dot"):
             np.testing.assert_array_equal(getattr(batch, name)[i], getattr(one, name), err_msg=name)
     assert batch.delta.min() >= -1 and batch.delta.max() <= 1
+
+
+def test_a_case_of_a_batch_samples_anew_at_any_step():
+    """resample_case (the LDVM's march at its own step): at the batch's steps a cycle it gives each
+    case's samples exactly; at three times as many, every third sample is one of them; the lead
+    cycles before t = 0 repeat the first cycle one period earlier; a motion changed after sampling
+    gets None (it is interpolated instead)."""
+    import dataclasses
+
+    f = np.array([0.2, 0.7, 1.3])
+    p = k.MotionParameters(speed=np.array([0.1, 0.3, 1.0]), frequency=f, heave_amplitude=0.075,
+                           pitch_amplitude=np.array([0.1, 0.5, 0.3]), heave_phase=1.5, schedule="finite-rate",
+                           transition_time=0.1 / f, camber_ramp="smooth")
+    m = k.sample_motion(p, 40, 2, 1)
+    flat, _ = k.case_rows(m)
+    for i in range(3):
+        same = k.resample_case(m, i, 40)
+        finer = k.resample_case(m, i, 120, lead_cycles=1)
+        for name in k.MARCH_FIELDS:
+            np.testing.assert_array_equal(same[name], flat[name][i], err_msg=name)
+            np.testing.assert_allclose(finer[name][120::3], flat[name][i], rtol=1e-12, atol=1e-12, err_msg=name)
+            if name != "t":
+                np.testing.assert_array_equal(finer[name][:120], finer[name][120:240], err_msg=name)
+        np.testing.assert_allclose(finer["t"][120] - finer["t"][0], 1 / f[i], rtol=1e-12)
+    assert k.resample_case(dataclasses.replace(m, h=m.h + 1e-6), 0, 40) is None

@@ -58,6 +58,12 @@ def _case(heave_over_chord=0.75, strouhal=0.3, pitch_deg=10.0, steps=300, cycles
     return case
 
 
+def _sample_step(case):
+    """The case's sample step in chords travelled, U dt / c = 2 (h0 / c) / (St n): the march step
+    of the tests that refine it with the samples (the model's own is a constant, step_chords)."""
+    return 2 * case.motion.heave_over_chord / (case.motion.strouhal * case.simulation.steps_per_cycle)
+
+
 def _run(case, foil="symmetric", **options):
     motion = runner.motion_for(case, foil)
     history = ldvm.simulate(setup_of(case, ldvm.LdvmTable(**options)), motion, None)
@@ -68,12 +74,12 @@ def test_small_heave_thrust_reaches_garrick():
     """Pure heave h0 = 0.05 c at k = 1.26, no shedding: Garrick's thrust in the limit of a small
     vortex core and a fine step. The offset is the discrete wake's near field and independent of
     the amplitude (h0 0.0125-0.05 c): +2.7 % at a 0.005 c core and 300 steps a cycle, +1.4 % at
-    0.00125 c and 1200 steps, +1.0 % at 0.000625 c and 2400 (docs/ldvm.md)."""
+    0.00125 c and 1200 steps, +1.0 % at 0.000625 c and 2400 (docs/ldvm.md), the march on the samples."""
     case = _case(heave_over_chord=0.05, strouhal=0.02, pitch_deg=0.0, settle=3)
     errors = []
     for core, steps in ((0.005, 300), (0.00125, 1200)):
         case.simulation.steps_per_cycle = steps
-        motion, history, metrics = _run(case, **ATTACHED, core_over_chord=core)
+        motion, history, metrics = _run(case, **ATTACHED, core_over_chord=core, step_chords=_sample_step(case))
         garrick = theodorsen(setup_of(case, TheodorsenTable(viscous_drag=False)), motion, None)
         errors.append(float(metrics["mean_thrust_n"]) / float(garrick.extra["garrick_rigid"]["mean_thrust_n"]) - 1)
     assert abs(errors[1]) < 0.02 and abs(errors[1]) < 0.7 * abs(errors[0]), errors
@@ -87,7 +93,7 @@ def test_mirrored_motion_mirrors_the_loads(lesp):
     m = runner.motion_for(case, "symmetric")
     kin = {name: np.ravel(getattr(m, name)) for name in ("t", "h", "h_dot", "theta", "theta_dot", "delta", "delta_dot")}
     flip = {name: (-v if name in ("h", "h_dot", "theta", "theta_dot") else v) for name, v in kin.items()}
-    options = ldvm.LdvmTable(lesp_crit=lesp, viscous_drag=False, max_step_chords=0.05)
+    options = ldvm.LdvmTable(lesp_crit=lesp, viscous_drag=False)
     a, _ = ldvm.march_case(kin, FAMILY, options, U, C, 1 / 3, RHO, lesp)
     b, _ = ldvm.march_case(flip, FAMILY, options, U, C, 1 / 3, RHO, lesp)
     scale = np.max(np.abs(a[:, k.NORMAL]))
@@ -102,9 +108,10 @@ def test_symmetric_motion_has_no_mean_vertical_force():
 
 
 def test_halving_the_step_changes_thrust_and_peak_little():
-    """Paper's motion, no shedding: 300 -> 600 steps per cycle moves the mean thrust and the peak
-    vertical force by less than 2 %."""
-    coarse, fine = (_run(_case(steps=n), **ATTACHED)[2] for n in (300, 600))
+    """Paper's motion, no shedding: 300 -> 600 steps per cycle (the march on the samples) moves the
+    mean thrust and the peak vertical force by less than 2 %."""
+    coarse, fine = (_run(case, **ATTACHED, step_chords=_sample_step(case))[2]
+                    for case in (_case(steps=n) for n in (300, 600)))
     for key in ("mean_thrust_n", "peak_vertical_n"):
         assert float(fine[key]) == pytest.approx(float(coarse[key]), rel=0.02)
 
@@ -115,24 +122,25 @@ def test_halving_the_step_with_shedding_changes_thrust_little():
     """The LUDVM peer's protocol (paper's motion, inviscid, LESP_crit 0.2, 2 cycles from rest + 1),
     333 -> 667 steps a cycle (dt* 0.015 -> 0.0075): the mean thrust within 2 % (the peer's moves by
     0.7 %, through its lagged A_n rates, while it sheds as this march does)."""
-    coarse, fine = (_run(_case(steps=n, cycles=1, settle=2), lesp_crit=0.2, viscous_drag=False, warm_cycles=0)[2]
-                    for n in (333, 667))
+    coarse, fine = (_run(case, lesp_crit=0.2, viscous_drag=False, warm_cycles=0, step_chords=_sample_step(case))[2]
+                    for case in (_case(steps=n, cycles=1, settle=2) for n in (333, 667)))
     assert float(fine["mean_thrust_n"]) == pytest.approx(float(coarse["mean_thrust_n"]), rel=0.02)
 
 
 def test_shedding_starts_where_the_attached_lesp_first_exceeds_the_critical_value():
     """Up to the first shedding step both runs are the same march, so the LEV appears exactly at
     the first step where the attached run's |A_0| passes LESP_crit, and never below it (the march
-    from rest, no warm-up cycle)."""
+    from rest, no warm-up cycle, on the samples' step)."""
     case = _case(steps=200, cycles=1, settle=0)
-    _, attached, _ = _run(case, **ATTACHED, warm_cycles=0)
+    march = dict(warm_cycles=0, step_chords=_sample_step(case))
+    _, attached, _ = _run(case, **ATTACHED, **march)
     lesp = np.abs(attached.extra["lesp"])
     crit = 0.6 * float(np.max(lesp))
-    _, shed, _ = _run(case, lesp_crit=crit, viscous_drag=False, warm_cycles=0)
+    _, shed, _ = _run(case, lesp_crit=crit, viscous_drag=False, **march)
     first = int(np.argmax(shed.extra["lev_circulation"] != 0))
     assert first == int(np.argmax(lesp > crit))
     assert np.all(np.abs(shed.extra["lesp"]) <= crit * (1 + 1e-9))
-    _, none, _ = _run(case, lesp_crit=1.001 * float(np.max(lesp)), viscous_drag=False, warm_cycles=0)
+    _, none, _ = _run(case, lesp_crit=1.001 * float(np.max(lesp)), viscous_drag=False, **march)
     assert not np.any(none.extra["lev_circulation"] != 0)
 
 
@@ -177,7 +185,7 @@ def test_agrees_with_the_ludvm_peer_on_the_papers_motion():
     peer_ct = float(header.rsplit("CT=", 1)[1])
     phase_deg, shed, _ = np.loadtxt(path, delimiter=",", skiprows=2, unpack=True)
     case = _case(steps=333, cycles=1, settle=2)
-    motion, history, metrics = _run(case, lesp_crit=0.2, viscous_drag=False)
+    motion, history, metrics = _run(case, lesp_crit=0.2, viscous_drag=False, step_chords=0.015)
     assert float(metrics["thrust_coefficient"]) == pytest.approx(peer_ct, rel=0.05)
     ours = history.extra["lev_circulation"][history.measured] != 0
     ours_phase = np.degrees(motion.phase[history.measured]) % 360.0
@@ -191,7 +199,7 @@ def test_kinsey_dumas_case_one_extraction_efficiency():
     (docs/cfd.md). The friction is XFOIL's Cd at alpha = 0 (NeuralFoil stops at Re 3e3), LESP_crit the
     rule's (fitted at Re 1e3 and 1e4 with the polar's friction; for this 15 %-thick section an
     extrapolation). Its leading-edge shedding varies from cycle to cycle, so the mean is taken over
-    8 cycles, as an experiment's would be (measured: 35.6 %; with laminar flat-plate friction 36.4 %)."""
+    8 cycles, as an experiment's would be (measured: 35.5 %; with laminar flat-plate friction 36.4 %)."""
     case = case_from_dict({"flow": {"speed": 1.0, "viscosity": 0.1 / 1100},
                            "foil": {"chord": 0.1, "section": "NACA0015", "morph_section": "NACA0015", "pivot": 1 / 3},
                            "motion": {"frequency_hz": 1.4, "heave_over_chord": 1.0, "pitch_amplitude_deg": 76.33,
@@ -216,8 +224,8 @@ def _grid_point_ldvm(name, reynolds, polars=None, lesp_crit=None):
 def test_the_lesp_rule_holds_at_both_reynolds_numbers_it_was_fitted_at():
     """One LESP_crit (0.15) against the CFD's symmetric NACA 0012 at the grid's alpha_max 25 deg points,
     at Re 1e4 (NeuralFoil friction) and Re 1e3 (XFOIL friction, data/cfd_low_re.json): C_T rms error
-    within 6 % at each (measured 5.8 % and 4.1 %, docs/ldvm.md), and at Re 1e3 the rule's neighbouring
-    candidates (0.12, 0.20: 15.7 %, 22.2 %) are worse."""
+    within 6 % at each (measured 4.8 % and 2.6 %, docs/ldvm.md), and at Re 1e3 the rule's neighbouring
+    candidates (0.12, 0.20: 13.7 %, 23.1 %) are worse."""
     import json
     from importlib import resources
 
@@ -267,12 +275,12 @@ def test_lifting_line_wraps_it_and_costs_thrust_at_aspect_ratio_one():
 def test_a_march_whose_loads_turn_non_finite_stops_with_a_one_line_reason():
     """The kernel divides as IEEE does (no zero-division check in its loops), so a march that
     diverges would return inf or NaN loads: march_case refuses them instead of passing them on.
-    A NaN in the camber rate at one sample stands in for a divergence."""
+    A NaN in the pitch rate at one sample stands in for a divergence."""
     n = 200
     t = np.arange(n) * 0.02 * C / U
     zero = np.zeros(n)
     rate = zero.copy()
     rate[50] = np.nan
-    kin = dict(t=t, h=zero, h_dot=zero, theta=np.full(n, 0.05), theta_dot=zero, delta=zero, delta_dot=rate)
+    kin = dict(t=t, h=zero, h_dot=zero, theta=np.full(n, 0.05), theta_dot=rate, delta=zero, delta_dot=zero)
     with pytest.raises(RuntimeError, match=r"^ldvm: the free wake diverged at t = [0-9.]+ s; a smaller step"):
         ldvm.march_case(kin, FAMILY, ldvm.LdvmTable(**ATTACHED), U, C, 1 / 3, RHO, 1e3)

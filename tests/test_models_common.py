@@ -40,7 +40,9 @@ def _mirrored(m):
 
 @pytest.mark.parametrize("name", models.fast_models())
 def test_mirror_invariance(name, case, polars):
-    m = motion_for(case, "morphing")
+    # without its constants the motion is marched as a changed one is (its samples' interpolant:
+    # kinematics.resample_case), so that the LDVM marches both motions alike
+    m = dataclasses.replace(motion_for(case, "morphing"), constants=None)
     a, b = _simulate(name, case, m, polars), _simulate(name, case, _mirrored(m), polars)
     scale = np.max(np.abs(a.vertical))
     np.testing.assert_allclose(b.thrust, a.thrust, rtol=0, atol=1e-9 * scale)

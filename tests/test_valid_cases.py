@@ -192,13 +192,13 @@ def test_camber_alone_on_a_still_foil_and_a_ramp_far_shorter_than_a_step(model, 
 @pytest.mark.skipif("ldvm" not in FAST, reason="no ldvm model registered")
 def test_ldvm_free_wake_on_a_coarse_step_of_a_fast_motion(folder):
     """Found by the long profile: 15 steps a cycle, k = 2.6, theta0 26 deg about 0.81 c, sign-alpha
-    camber. The edges move at 4.4 U; bounded by U dt / c alone (4 sub-steps a sample), each new
-    vortex landed 0.09 c off its edge, the TEV and LEV strengths grew to 1e23 within a cycle and
-    the LEV system's determinant reached 0 (exit 1, ZeroDivisionError). With the edges' travel
-    bounded too, the march takes 7 sub-steps a sample, no edge moves more than 0.05 c through the
-    water in one, and the case runs with finite numbers (check_case). (Whether 4 sub-steps still
-    blow up depends on round-off: since the kernel's sums were reordered they happen not to.) Its
-    thrust is not converged in the step (docs/ldvm.md: a motion this fast sheds chaotically)."""
+    camber. The edges move at 4.4 U; marched on U dt / c alone (then 4 sub-steps a sample, 0.02 c
+    of stream a step), each new vortex landed 0.09 c off its edge, the TEV and LEV strengths grew
+    to 1e23 within a cycle and the LEV system's determinant reached 0 (exit 1, ZeroDivisionError).
+    With the edges' travel bounded too, the march's step is 0.0115 c of stream (7 a sample), no
+    edge moves more than 0.05 c through the water in one, and the case runs with finite numbers
+    (check_case). Its thrust is not converged in the step (docs/ldvm.md: a motion this fast sheds
+    chaotically)."""
     from flapfoil.case import case_from_dict, derive
     from flapfoil.kinematics import case_rows
     from flapfoil.models import ldvm
@@ -213,8 +213,8 @@ def test_ldvm_free_wake_on_a_coarse_step_of_a_fast_motion(folder):
     flat, speeds = case_rows(motion_for(case, "morphing", derive(case)))
     kin = {key: v[0] for key, v in flat.items()}
     options, chord, pivot = ldvm.LdvmTable(), case.foil.chord, case.foil.pivot
-    m = ldvm.substeps(kin, options, speeds[0], chord, pivot)
-    dt = (kin["t"][1] - kin["t"][0]) / m
-    assert timestep.substeps(dt * m, speeds[0], chord, options.max_step_chords) == 4 and m == 7
-    assert timestep.edge_speed(kin, speeds[0], chord, pivot) * dt <= options.max_edge_step_chords * chord
+    fine = ldvm.march_kinematics(kin, options, speeds[0], chord, pivot)
+    dt = fine["t"][1] - fine["t"][0]
+    assert speeds[0] * dt < 0.6 * options.step_chords * chord
+    assert timestep.edge_speed(kin, speeds[0], chord, pivot) * dt <= options.max_edge_step_chords * chord * (1 + 1e-9)
     assert check_case("ldvm", tables, folder / "ldvm_coarse.toml")[0] == 0

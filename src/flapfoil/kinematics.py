@@ -151,6 +151,9 @@ class Motion:
     delta_dot: np.ndarray
     steps_per_cycle: int
     settle_cycles: int
+    #: the cases' motion_constants rows and the schedule, where sample_motion made it (resample_case)
+    constants: np.ndarray | None = None
+    schedule: str | None = None
 
     @property
     def gamma(self) -> np.ndarray:
@@ -234,4 +237,36 @@ def sample_motion(p: MotionParameters, steps_per_cycle: int, cycles: int,
     t, h, h_dot, h_ddot, theta, theta_dot, theta_ddot, delta, delta_dot = (x.reshape(shape) for x in out)
     return Motion(t=t, phase=np.broadcast_to(phase, shape), speed=_column(p.speed), frequency=_column(p.frequency),
                   h=h, h_dot=h_dot, h_ddot=h_ddot, theta=theta, theta_dot=theta_dot, theta_ddot=theta_ddot,
-                  delta=delta, delta_dot=delta_dot, steps_per_cycle=steps_per_cycle, settle_cycles=settle_cycles)
+                  delta=delta, delta_dot=delta_dot, steps_per_cycle=steps_per_cycle, settle_cycles=settle_cycles,
+                  constants=cases, schedule=p.schedule)
+
+
+def resample_case(motion: Motion, case: int, steps_per_cycle: int, lead_cycles: int = 0) -> dict | None:
+    """MARCH_FIELDS of the flattened case `case` sampled anew (sample_kernel: the motion itself, not
+    an interpolant of its samples) at steps_per_cycle, over lead_cycles before t = 0 and the
+    motion's own cycles; None where the motion carries no constants or its samples are no longer
+    theirs (changed after sampling, as by the lifting line's induced heave)."""
+    n_t = np.shape(motion.t)[-1]
+    if motion.constants is None or n_t % motion.steps_per_cycle:
+        return None
+    from .kinematics_kernel import CODES, sample_kernel
+
+    names = ("t", "h", "h_dot", "h_ddot", "theta", "theta_dot", "theta_ddot", "delta", "delta_dot")
+
+    def sample(steps, cycles):
+        n = steps * cycles
+        local, sin, cos = cycle_phases(steps, n)
+        out = np.empty((9, 1, n))
+        sample_kernel(TWO_PI * np.arange(n) / steps, local, sin, cos, motion.constants[case:case + 1],
+                      CODES[motion.schedule], out)
+        return dict(zip(names, out[:, 0]))
+
+    cycles = n_t // motion.steps_per_cycle
+    flat, _ = case_rows(motion)
+    own = sample(motion.steps_per_cycle, cycles)
+    if not all(np.array_equal(own[key], flat[key][case]) for key in MARCH_FIELDS):
+        return None
+    new = sample(steps_per_cycle, cycles + lead_cycles)
+    period = (own["t"][1] - own["t"][0]) * motion.steps_per_cycle
+    new["t"] = new["t"] - lead_cycles * period
+    return {key: new[key] for key in MARCH_FIELDS}

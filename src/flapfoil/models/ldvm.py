@@ -6,18 +6,20 @@ with the camber line of the section family at delta(t) (docs/ldvm.md). The march
 with the suction efficiency eta_s (1 inviscid; sized on the CFD's heave runs) and the viscous
 drag D_f = q c s Cd_f along the inflow, Cd_f the polar's Cd at alpha = 0 (or laminar flat plate
 2 * 1.328 / sqrt(Re)); P_heave = -F_v h_dot, P_pitch = -M theta_dot,
-P_camber = -int dp eta_dot.
+P_camber = -int dp eta_dot. The march steps at its own U dt / c (step_chords), whatever the
+samples, and reaches them as the CFD's solver steps do (march_kinematics, timestep.project).
 """
 
 from __future__ import annotations
 
+import math
 import sys
 from functools import lru_cache
 
 import numpy as np
 
 from ..history import History
-from ..kinematics import case_rows
+from ..kinematics import case_rows, resample_case
 from .tables import LdvmTable
 
 ADDED_MASS_IN_LOADS = True     # its pressure loads hold the added mass unsplit (flapfoil.span)
@@ -25,8 +27,8 @@ NODES = 72                     # Gauss nodes of the bound sheet (in the angle t)
 FOURIER_TERMS = 40             # A_0 .. A_39
 #: LESP_crit of the rule (docs/ldvm.md, docs/ldvm_lesp_rule.py), fitted once to the CFD's symmetric
 #: NACA 0012 at the reference grid's three alpha_max = 25 deg points, at Re 1e3 and at Re 1e4
-#: separately (the friction from the polar, XFOIL's below NeuralFoil's range): 0.15 at both (C_T rms
-#: 4.1 % and 5.8 %); outside that range the same value, warned
+#: separately (the friction from the polar, XFOIL's below NeuralFoil's range; the march at its
+#: step_chords 0.02): 0.15 at both (C_T rms 2.6 % and 4.8 %); outside that range the same value, warned
 LESP_CRIT_FIT = 0.15
 LESP_CRIT_RE_RANGE = (1e3, 1e4)
 _WARNED: set = set()
@@ -80,17 +82,6 @@ def lesp_crit_of(options, reynolds: float) -> float:
     return LESP_CRIT_FIT
 
 
-def _hat(x, m):
-    """Samples of a march with m sub-steps per sample: hat-weighted means (m - |j|) / m^2
-    around each sample (an impulse keeps its area; cycle means are those of the sub-steps)."""
-    if m == 1:
-        return x
-    w = (m - np.abs(np.arange(1 - m, m))) / m**2
-    padded = np.concatenate([np.repeat(x[:1], m - 1, axis=0), x, np.repeat(x[-1:], m - 1, axis=0)])
-    smooth = np.stack([np.convolve(padded[:, i], w, mode="valid") for i in range(x.shape[1])], axis=1)
-    return smooth[::m]
-
-
 def warmed(kin, samples):
     """The motion with its first `samples` samples marched once before t = 0, where it is periodic
     with that many samples (the samples before t = 0 are those one period later); else as it is."""
@@ -105,42 +96,62 @@ def warmed(kin, samples):
             for key, v in kin.items()}
 
 
-def substeps(kin, options, speed, chord, pivot) -> int:
-    """Sub-steps per sample: the free stream travels at most max_step_chords and either edge at
-    most max_edge_step_chords through the water per step (docs/ldvm.md, panel/timestep.py)."""
+def march_step(kin, options, speed, chord, pivot) -> float:
+    """The march's own time step, whatever the samples: the free stream travels step_chords and
+    either edge at most max_edge_step_chords through the water per step (docs/ldvm.md: the LEV shed,
+    and so every load, depends on the step through the forward-Euler convection of the free
+    vortices, so the step is a constant of the model, Ramesh et al.'s dt* = 0.015)."""
     from ..panel import timestep
 
-    dt = float(kin["t"][1] - kin["t"][0])
-    return max(timestep.substeps(dt, speed, chord, options.max_step_chords),
-               timestep.substeps(dt, timestep.edge_speed(kin, speed, chord, pivot), chord, options.max_edge_step_chords))
+    edge = timestep.edge_speed(kin, speed, chord, pivot)
+    return min(options.step_chords * chord / speed, options.max_edge_step_chords * chord / edge)
 
 
-def march_case(kin, family, options, speed, chord, pivot, density, lesp, warm=0):
-    """Per-sample loads (ldvm_kernel columns) of one case, kin: 1-D arrays of the motion, after
-    `warm` samples of lead-in (`warmed`)."""
+def march_kinematics(kin, options, speed, chord, pivot, sampler=None) -> dict:
+    """The kinematics at the march's steps: `sampler(dt)`, the motion sampled anew at about that
+    step (kinematics.resample_case), else the samples' interpolant (panel/timestep.py) on a
+    uniform step of at most dt over their span."""
+    from ..panel import timestep
+
+    dt = march_step(kin, options, speed, chord, pivot)
+    exact = sampler(dt) if sampler is not None else None
+    if exact is not None:
+        return exact
+    t = kin["t"]
+    span = float(t[-1] - t[0])
+    n = max(1, math.ceil(span / dt - 1e-9))
+    return timestep.resample(kin, t[0] + span * np.arange(n + 1) / n)
+
+
+def march_case(kin, family, options, speed, chord, pivot, density, lesp, warm=0, sampler=None):
+    """Per-sample loads and state (ldvm_kernel columns) of one case, kin: 1-D arrays of the
+    motion, after `warm` samples of lead-in (`warmed`); sampler(dt, lead_samples): the motion
+    sampled anew (`march_kinematics`). The march is projected onto the samples as the CFD's steps
+    are (timestep.project; LEV and TEV: the circulation shed per sample interval)."""
     from ..panel import timestep
     from . import ldvm_kernel as k
 
     n = kin["t"].size
     kin = warmed(kin, warm)
     warm = kin["t"].size - n
-
-    m = substeps(kin, options, speed, chord, pivot)
-    fine = timestep.refine(kin, m)
+    fine = march_kinematics(kin, options, speed, chord, pivot,
+                            None if sampler is None else (lambda dt: sampler(dt, warm)))
+    times = fine["t"]
     xi, gk, proj = quadrature()
     yc, slope, ycint, area = camber_at_nodes(family)
-    out = np.zeros((fine["t"].size, k.COLUMNS))
-    wake = np.zeros((2 * fine["t"].size + 8, 4))
+    out = np.zeros((times.size, k.COLUMNS))
+    wake = np.zeros((2 * times.size + 8, 4))
     k.march(fine["t"], fine["h"], fine["h_dot"], fine["theta"], fine["theta_dot"], fine["delta"],
             fine["delta_dot"], float(speed), float(chord), float(pivot), float(density), xi, gk, proj, yc, slope,
             ycint, float(lesp), options.core_over_chord * chord, options.far_wake_chords,
             options.lump_over_chord, options.drop_chords, area, out, wake)
     bad = ~np.isfinite(out).all(axis=1)
     if bad.any():
-        raise RuntimeError(f"ldvm: the free wake diverged at t = {fine['t'][np.argmax(bad)]:.4g} s; a smaller step "
-                           "([ldvm] max_step_chords, max_edge_step_chords) may hold it")
-    loads = _hat(out[:, :k.A0], m)
-    return np.concatenate([loads, out[::m, k.A0:]], axis=1)[warm:], wake[wake[:, 3] >= 0]
+        raise RuntimeError(f"ldvm: the free wake diverged at t = {times[np.argmax(bad)]:.4g} s; a smaller step "
+                           "([ldvm] step_chords, max_edge_step_chords) may hold it")
+    samples = timestep.project(times, out, kin["t"])
+    samples[:, [k.LEV, k.TEV]] *= (kin["t"][1] - kin["t"][0]) / (times[1] - times[0])
+    return samples[warm:], wake[wake[:, 3] >= 0]
 
 
 def simulate(setup, motion, polars) -> History:
@@ -159,11 +170,17 @@ def simulate(setup, motion, polars) -> History:
     lesps = np.zeros(speeds.size)
     wakes = [None] * speeds.size
     warm = min(options.warm_cycles * motion.steps_per_cycle, n_t)
+    frequency = np.broadcast_to(motion.frequency, shape[:-1] + (1,)).reshape(-1)
     for i in range(speeds.size):
         one = _case_setup(setup, i)
         lesps[i] = lesp_crit_of(options, speeds[i] * one.chord / one.viscosity)
+
+        def sampler(dt, lead, i=i):
+            steps = max(1, math.ceil(1.0 / (frequency[i] * dt) - 1e-9))
+            return resample_case(motion, i, steps, lead // motion.steps_per_cycle)
+
         loads[i], wakes[i] = march_case({key: v[i] for key, v in flat.items()}, family, options, speeds[i], one.chord,
-                              one.pivot, one.density, lesps[i], warm)
+                                        one.pivot, one.density, lesps[i], warm, sampler)
     col = lambda j: loads[..., j].reshape(shape) * setup.span  # noqa: E731
     normal, suction, chordwise, moment = col(k.NORMAL), col(k.SUCTION), col(k.CHORDWISE), col(k.MOMENT)
     if options.viscous_drag:

@@ -100,11 +100,10 @@ class LdvmTable(CaseTable):
     drop_chords: float = Field(20.0, ge=2, le=1e5, description="lumps this far downstream join one far lump per sign")
     warm_cycles: int = Field(1, ge=0, le=100, description="cycles of the (periodic) motion marched before its "
                              "first sample, so that the start-up's leading-edge shedding has settled")
-    max_step_chords: float = Field(0.025, gt=0, le=0.2, description="largest time step U dt / c; coarser "
-                                   "case samples are subdivided")
+    step_chords: float = Field(0.02, gt=0, le=0.2, description="the march's own time step U dt / c, whatever "
+                               "the samples (a constant of the model, docs/ldvm.md: Ramesh et al.'s dt* = 0.015)")
     max_edge_step_chords: float = Field(0.05, gt=0, le=0.5, description="largest travel of either edge through "
-                                        "the water per step / c (fast heave and pitch); coarser samples are "
-                                        "subdivided")
+                                        "the water per step / c (fast heave and pitch): a smaller step where needed")
 
 
 class UvlmTable(CaseTable):
