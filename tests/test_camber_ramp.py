@@ -12,11 +12,14 @@ from flapfoil.case import case_from_dict
 from flapfoil.runner import run_case
 
 
-def _peak(model, steps, ramp, foil="morphing"):
-    case = case_from_dict({"motion": {"camber_schedule": "finite-rate", "camber_transition_time": 0.5,
+def _case(model, steps, ramp):
+    return case_from_dict({"motion": {"camber_schedule": "finite-rate", "camber_transition_time": 0.5,
                                       "camber_ramp": ramp},
                            "simulation": {"model": model, "steps_per_cycle": steps}}, "ramp test")
-    return run_case(case, foils=(foil,)).metrics[foil]["peak_vertical_n"]
+
+
+def _peak(model, steps, ramp, foil="morphing"):
+    return run_case(_case(model, steps, ramp), foils=(foil,)).metrics[foil]["peak_vertical_n"]
 
 
 def test_smooth_ramp_peak_force_converges_in_the_panel_method():
@@ -43,12 +46,7 @@ def test_the_ldvm_marches_the_same_whatever_the_samples():
     exactly periodic: measured 2e-5), and the peaks differ only by the box means (docs/ldvm.md;
     measured on the paper's smooth case: morphing 0.2911 / 0.2930 / 0.2930 N, symmetric 0.2201 /
     0.2227 / 0.2227 N). On the samples' own step the morphing peak fell 6-8 % a halving."""
-    def run(steps):
-        case = case_from_dict({"motion": {"camber_schedule": "finite-rate", "camber_transition_time": 0.5,
-                                          "camber_ramp": "smooth"},
-                               "simulation": {"model": "ldvm", "steps_per_cycle": steps}}, "ramp test")
-        return run_case(case).metrics
-    runs = [run(n) for n in (256, 512, 1024)]
+    runs = [run_case(_case("ldvm", n, "smooth")).metrics for n in (256, 512, 1024)]
     for foil in ("symmetric", "morphing"):
         means = [r[foil]["mean_thrust_n"] for r in runs]
         assert max(means) - min(means) < 1e-4 * abs(means[0])

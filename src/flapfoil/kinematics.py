@@ -221,52 +221,49 @@ def motion_constants(p: MotionParameters) -> tuple[np.ndarray, tuple]:
     return np.stack([np.broadcast_to(c, lead).ravel() for c in cols], axis=-1), lead
 
 
-def sample_motion(p: MotionParameters, steps_per_cycle: int, cycles: int,
-                  settle_cycles: int = 0) -> Motion:
-    """Sample `settle_cycles + cycles` whole cycles of the motion described by `p`
-    (compiled, one parallel pass: kinematics_kernel.motion_at)."""
+#: the compiled sampler's output rows (kinematics_kernel.sample_kernel)
+SAMPLED_FIELDS = ("t", "h", "h_dot", "h_ddot", "theta", "theta_dot", "theta_ddot", "delta", "delta_dot")
+
+
+def _sampled(cases: np.ndarray, schedule: str, steps_per_cycle: int, n: int) -> dict:
+    """SAMPLED_FIELDS, (n_cases, n) each, of n samples at steps_per_cycle of the motion_constants
+    rows `cases` (compiled, one parallel pass: kinematics_kernel.sample_kernel)."""
     from .kinematics_kernel import CODES, sample_kernel
 
-    n = steps_per_cycle * (settle_cycles + cycles)
     local, sin, cos = cycle_phases(steps_per_cycle, n)
-    phase = TWO_PI * np.arange(n) / steps_per_cycle
+    out = np.empty((len(SAMPLED_FIELDS), len(cases), n))
+    sample_kernel(TWO_PI * np.arange(n) / steps_per_cycle, local, sin, cos, cases, CODES[schedule], out)
+    return dict(zip(SAMPLED_FIELDS, out))
+
+
+def sample_motion(p: MotionParameters, steps_per_cycle: int, cycles: int,
+                  settle_cycles: int = 0) -> Motion:
+    """Sample `settle_cycles + cycles` whole cycles of the motion described by `p`."""
+    n = steps_per_cycle * (settle_cycles + cycles)
     cases, lead = motion_constants(p)
-    out = np.empty((9, len(cases), n))
-    sample_kernel(phase, local, sin, cos, cases, CODES[p.schedule], out)
     shape = lead + (n,)
-    t, h, h_dot, h_ddot, theta, theta_dot, theta_ddot, delta, delta_dot = (x.reshape(shape) for x in out)
-    return Motion(t=t, phase=np.broadcast_to(phase, shape), speed=_column(p.speed), frequency=_column(p.frequency),
-                  h=h, h_dot=h_dot, h_ddot=h_ddot, theta=theta, theta_dot=theta_dot, theta_ddot=theta_ddot,
-                  delta=delta, delta_dot=delta_dot, steps_per_cycle=steps_per_cycle, settle_cycles=settle_cycles,
+    fields = {key: x.reshape(shape) for key, x in _sampled(cases, p.schedule, steps_per_cycle, n).items()}
+    phase = TWO_PI * np.arange(n) / steps_per_cycle
+    return Motion(**fields, phase=np.broadcast_to(phase, shape), speed=_column(p.speed),
+                  frequency=_column(p.frequency), steps_per_cycle=steps_per_cycle, settle_cycles=settle_cycles,
                   constants=cases, schedule=p.schedule)
 
 
 def resample_case(motion: Motion, case: int, steps_per_cycle: int, lead_cycles: int = 0) -> dict | None:
-    """MARCH_FIELDS of the flattened case `case` sampled anew (sample_kernel: the motion itself, not
-    an interpolant of its samples) at steps_per_cycle, over lead_cycles before t = 0 and the
-    motion's own cycles; None where the motion carries no constants or its samples are no longer
-    theirs (changed after sampling, as by the lifting line's induced heave)."""
+    """MARCH_FIELDS of the flattened case `case` sampled anew (the motion itself, not an
+    interpolant of its samples) at steps_per_cycle, over lead_cycles before t = 0 and the motion's
+    own cycles; None where the motion carries no constants or its samples are no longer theirs
+    (changed after sampling, as by the lifting line's induced heave)."""
     n_t = np.shape(motion.t)[-1]
     if motion.constants is None or n_t % motion.steps_per_cycle:
         return None
-    from .kinematics_kernel import CODES, sample_kernel
-
-    names = ("t", "h", "h_dot", "h_ddot", "theta", "theta_dot", "theta_ddot", "delta", "delta_dot")
-
-    def sample(steps, cycles):
-        n = steps * cycles
-        local, sin, cos = cycle_phases(steps, n)
-        out = np.empty((9, 1, n))
-        sample_kernel(TWO_PI * np.arange(n) / steps, local, sin, cos, motion.constants[case:case + 1],
-                      CODES[motion.schedule], out)
-        return dict(zip(names, out[:, 0]))
-
-    cycles = n_t // motion.steps_per_cycle
+    row = motion.constants[case:case + 1]
     flat, _ = case_rows(motion)
-    own = sample(motion.steps_per_cycle, cycles)
-    if not all(np.array_equal(own[key], flat[key][case]) for key in MARCH_FIELDS):
+    own = _sampled(row, motion.schedule, motion.steps_per_cycle, n_t)
+    if not all(np.array_equal(own[key][0], flat[key][case]) for key in MARCH_FIELDS):
         return None
-    new = sample(steps_per_cycle, cycles + lead_cycles)
-    period = (own["t"][1] - own["t"][0]) * motion.steps_per_cycle
+    cycles = n_t // motion.steps_per_cycle + lead_cycles
+    new = {key: x[0] for key, x in _sampled(row, motion.schedule, steps_per_cycle, steps_per_cycle * cycles).items()}
+    period = (own["t"][0, 1] - own["t"][0, 0]) * motion.steps_per_cycle
     new["t"] = new["t"] - lead_cycles * period
     return {key: new[key] for key in MARCH_FIELDS}
