@@ -199,8 +199,8 @@ def test_batch_of_finite_rate_motions_equals_each_alone():
 def test_a_case_of_a_batch_samples_anew_at_any_step():
     """resample_case (the LDVM's march at its own step): at the batch's steps a cycle it gives each
     case's samples exactly; at three times as many, every third sample is one of them; the lead
-    cycles before t = 0 repeat the first cycle one period earlier; a motion changed after sampling
-    gets None (it is interpolated instead)."""
+    cycles before t = 0 repeat the first cycle one period earlier; a motion changed after sampling,
+    or whose constants are not one row a case, gets None (it is interpolated instead)."""
     import dataclasses
 
     f = np.array([0.2, 0.7, 1.3])
@@ -219,3 +219,4 @@ def test_a_case_of_a_batch_samples_anew_at_any_step():
                 np.testing.assert_array_equal(finer[name][:120], finer[name][120:240], err_msg=name)
         np.testing.assert_allclose(finer["t"][120] - finer["t"][0], 1 / f[i], rtol=1e-12)
     assert k.resample_case(dataclasses.replace(m, h=m.h + 1e-6), 0, 40) is None
+    assert k.resample_case(dataclasses.replace(m, constants=m.constants[:2]), 0, 40) is None

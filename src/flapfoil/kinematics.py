@@ -254,8 +254,9 @@ def resample_case(motion: Motion, case: int, steps_per_cycle: int, lead_cycles: 
     interpolant of its samples) at steps_per_cycle, over lead_cycles before t = 0 and the motion's
     own cycles; None where the motion carries no constants or its samples are no longer theirs
     (changed after sampling, as by the lifting line's induced heave)."""
-    n_t = np.shape(motion.t)[-1]
-    if motion.constants is None or n_t % motion.steps_per_cycle:
+    shape = np.shape(motion.t)
+    n_t = shape[-1]
+    if motion.constants is None or n_t % motion.steps_per_cycle or len(motion.constants) != np.prod(shape[:-1]):
         return None
     row = motion.constants[case:case + 1]
     flat, _ = case_rows(motion)
