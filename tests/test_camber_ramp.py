@@ -45,9 +45,16 @@ def test_the_ldvm_marches_the_same_whatever_the_samples():
     means agree within 1e-4 (the box means' windows lie half a sample apart on a march that is not
     exactly periodic: measured 2e-5), and the peaks differ only by the box means (docs/ldvm.md;
     measured on the paper's smooth case: morphing 0.2911 / 0.2930 / 0.2930 N, symmetric 0.2201 /
-    0.2227 / 0.2227 N). On the samples' own step the morphing peak fell 6-8 % a halving."""
-    runs = [run_case(_case("ldvm", n, "smooth")).metrics for n in (256, 512, 1024)]
+    0.2227 / 0.2227 N). On the samples' own step the morphing peak fell 6-8 % a halving. The LEV
+    circulation reported per sample interval sums to the march's, whatever the interval (measured
+    within 0.1 %)."""
+    runs = [run_case(_case("ldvm", n, "smooth")) for n in (256, 512, 1024)]
     for foil in ("symmetric", "morphing"):
-        means = [r[foil]["mean_thrust_n"] for r in runs]
+        means = [r.metrics[foil]["mean_thrust_n"] for r in runs]
         assert max(means) - min(means) < 1e-4 * abs(means[0])
-        assert runs[2][foil]["peak_vertical_n"] == pytest.approx(runs[1][foil]["peak_vertical_n"], rel=1e-3)
+        assert runs[2].metrics[foil]["peak_vertical_n"] == pytest.approx(runs[1].metrics[foil]["peak_vertical_n"],
+                                                                          rel=1e-3)
+        for sign in (1, -1):
+            shed = [np.sum(np.clip(sign * r.histories[foil].extra["lev_circulation"][r.histories[foil].measured],
+                                   0, None)) for r in runs]
+            assert max(shed) - min(shed) < 5e-3 * max(shed)
